@@ -1,0 +1,594 @@
+"""Flights: trajectory, range and flight time for every model.
+
+Dimensionless as in the paper (Eq. 4): speeds in units of the launch speed,
+lengths in q_i**2/g, times in q_i/g.  ``zeta`` is the landing height minus the
+launch height.  Landing is the first time after launch that the projectile
+comes down to ``y = zeta`` (the first downward crossing; a tangential touch
+counts).
+
+* Vacuum: exact quadratic formula.
+* Linearized drag + lift (Eq. 9): closed form in time, landing located by
+  bracketing between the flight's own turning points (found analytically),
+  then Brent's method to machine precision.  No ODE solver.
+* Quadratic law (Eq. 4): scipy's DOP853 with tight tolerances and a terminal
+  event on y = zeta, direction -1.
+"""
+import cmath
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
+
+from ._validate import check_angle, check_real
+from .errors import ConvergenceError, NoLandingError, ParameterError
+from .models import LinearAero, QuadraticAero, Vacuum
+
+#: Landing heights accepted: below the launch by at most this much.
+ZETA_MIN = -1000.0
+#: Largest number of turning points followed before a looping flight is given up.
+MAX_TURNS = 2000
+#: Tolerances of the quadratic-law integration.
+RTOL, ATOL = 1e-12, 1e-14
+
+_XTOL = 1e-300          # brentq: relative tolerance only
+_RTOL_ROOT = 4 * np.finfo(float).eps
+
+
+class ZetaAboveApexError(NoLandingError, ParameterError):
+    """The landing height is above the highest point of the flight."""
+
+
+@dataclass(frozen=True, eq=False)
+class Trajectory:
+    """A sampled flight from launch to landing.
+
+    Attributes
+    ----------
+    t, x, y, u, v : numpy.ndarray
+        Time, position and velocity samples, from launch (t = 0) to landing
+        (t = flight_time) inclusive.
+    range, flight_time : float
+        Horizontal distance and time from launch to landing.
+    apex_x, apex_y : float
+        Position of the highest point reached before landing.
+    theta, zeta, speed : float
+        Launch angle (rad), landing height and launch speed.
+    model : object
+        The model flown.
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    range: float
+    flight_time: float
+    apex_x: float
+    apex_y: float
+    theta: float
+    zeta: float
+    speed: float
+    model: object
+
+    @property
+    def theta_deg(self):
+        return math.degrees(self.theta)
+
+    @property
+    def landing_angle(self):
+        """Angle of the velocity below the horizontal at landing (rad)."""
+        return math.atan2(-float(self.v[-1]), float(self.u[-1]))
+
+
+@dataclass(frozen=True)
+class Landing:
+    """Where and how a flight lands (internal result, plain floats)."""
+
+    T: float
+    x: float
+    u: float
+    v: float
+    apex_t: float
+    apex_x: float
+    apex_y: float
+    dx: float = math.nan    # d x(T)/dp at fixed T, for a launch parameter p
+    dy: float = math.nan    # d y(T)/dp at fixed T
+
+    @property
+    def slope(self):
+        """dL/dp = x_p + u(T) T_p with T_p = -y_p / v(T) (implicit function theorem)."""
+        if self.v == 0.0:
+            return math.nan
+        return self.dx - self.u * self.dy / self.v
+
+
+# --------------------------------------------------------------------------
+# argument checks
+def check_model(model):
+    if not isinstance(model, (Vacuum, LinearAero, QuadraticAero)):
+        raise ParameterError(
+            "model must be projlib.Vacuum(), LinearAero(alpha, beta) or "
+            f"QuadraticAero(eps_d, eps_l), got {model!r}")
+    return model
+
+
+def check_zeta(zeta, high=0.5):
+    return check_real("zeta", zeta, ZETA_MIN, high)
+
+
+def check_speed(speed):
+    return check_real("speed", speed, 0.0, 1000.0, low_open=True)
+
+
+def _no_landing(zeta, apex_y, why=""):
+    if apex_y < zeta:
+        return ZetaAboveApexError(
+            f"zeta must be below the apex height {apex_y:.6g} of this flight, got {zeta:.6g}")
+    return NoLandingError(f"the flight never comes back down to zeta = {zeta:.6g}{why}")
+
+
+# --------------------------------------------------------------------------
+# vacuum
+def _land_vacuum(w0, zeta, dw0=None):
+    u0, v0 = w0.real, w0.imag
+    apex_t = max(v0, 0.0)
+    apex_y = 0.5 * apex_t * apex_t
+    disc = v0 * v0 - 2.0 * zeta
+    if disc < 0.0:
+        raise _no_landing(zeta, apex_y)
+    T = v0 + math.sqrt(disc)
+    dx = dy = math.nan
+    if dw0 is not None:
+        dx, dy = dw0.real * T, dw0.imag * T
+    return Landing(T, u0 * T, u0, v0 - T, apex_t, u0 * apex_t, apex_y, dx, dy)
+
+
+# --------------------------------------------------------------------------
+# linearized model, Eq. 9.  With z = x + iy, w = u + iv, kappa = alpha - i beta:
+#   dw/dt = -kappa w - i,
+#   w(t) = w0 e^s - i t phi1(s),   z(t) = w0 t phi1(s) - i t^2 phi2(s),   s = -kappa t,
+# with phi1(s) = (e^s - 1)/s and phi2(s) = (e^s - 1 - s)/s^2 (entire functions).
+_NSER = 17
+_C1 = [1.0 / math.factorial(k + 1) for k in range(_NSER)]
+_C2 = [1.0 / math.factorial(k + 2) for k in range(_NSER)]
+
+
+def _phi(s):
+    """(e^s, phi1(s), phi2(s)) for complex s with Re s <= 0, to full precision."""
+    if abs(s) < 0.5:
+        p1 = p2 = 0j
+        for k in range(_NSER - 1, -1, -1):
+            p1 = p1 * s + _C1[k]
+            p2 = p2 * s + _C2[k]
+        return 1.0 + s * p1, p1, p2
+    a, b = s.real, s.imag
+    half = math.sin(0.5 * b)
+    em1 = complex(math.expm1(a) * math.cos(b) - 2.0 * half * half, math.exp(a) * math.sin(b))
+    return em1 + 1.0, em1 / s, (em1 - s) / (s * s)
+
+
+class _LinearFlight:
+    """Closed-form state of the linearized model for one launch velocity w0."""
+
+    def __init__(self, alpha, beta, w0):
+        self.alpha, self.beta, self.w0 = alpha, beta, w0
+        self.kappa = complex(alpha, -beta)
+
+    def state(self, t):
+        """(z, w, t*phi1) at time t."""
+        e, p1, p2 = _phi(-self.kappa * t)
+        tp1 = t * p1
+        return self.w0 * tp1 - 1j * t * t * p2, self.w0 * e - 1j * tp1, tp1
+
+    def y(self, t):
+        e, p1, p2 = _phi(-self.kappa * t)
+        return (self.w0 * p1).imag * t - t * t * p2.real
+
+    def v(self, t):
+        e, p1, _ = _phi(-self.kappa * t)
+        return (self.w0 * e).imag - t * p1.real
+
+    def v_turning_times(self):
+        """Times t > 0 where dv/dt = 0, in order (none when beta = 0).
+
+        v(t) = v_inf + R e^{-alpha t} sin(beta t + phi), so dv/dt vanishes where
+        beta t + phi + delta = pi/2 + n pi with delta = atan2(alpha, beta).
+        """
+        if self.beta == 0.0:
+            return
+        k = self.kappa
+        c0k = k * self.w0 + 1j                      # (w0 - w_inf) * kappa
+        if c0k == 0:
+            return
+        phase = cmath.phase(c0k) - cmath.phase(k) + math.atan2(self.alpha, self.beta)
+        n = math.ceil((phase - 0.5 * math.pi) / math.pi)
+        while True:
+            t = (0.5 * math.pi + n * math.pi - phase) / self.beta
+            if t > 0.0:
+                yield t
+            n += 1
+
+
+def _root(f, a, b):
+    try:
+        return brentq(f, a, b, xtol=_XTOL, rtol=_RTOL_ROOT, maxiter=400)
+    except (RuntimeError, ValueError) as exc:     # pragma: no cover - defensive
+        raise ConvergenceError(f"root finding on [{a:.6g}, {b:.6g}] failed: {exc}") from exc
+
+
+class _Turns:
+    """The turning times of v, generated once and shared by every search."""
+
+    def __init__(self, flight):
+        self._gen = flight.v_turning_times() if flight.beta > 0.0 else iter(())
+        self._seen = []
+
+    def after(self, t):
+        i = 0
+        while True:
+            while i >= len(self._seen):
+                nxt = next(self._gen, None)
+                if nxt is None:
+                    return
+                self._seen.append(nxt)
+            if self._seen[i] > t:
+                yield self._seen[i]
+            i += 1
+
+
+def _probes(turns, t_a, h):
+    """Times after t_a: every turning time of v and, between them, points at
+    geometrically growing distance (h, 2h, 4h, ...) from t_a."""
+    nxt = next(turns, math.inf)
+    step, t = h, t_a
+    while True:
+        cand = t + step
+        if nxt <= cand:
+            cand, nxt = nxt, next(turns, math.inf)
+        else:
+            step *= 2.0
+        t = cand
+        yield t
+
+
+class _LinearLanding:
+    """Follows a linearized flight from turning point to turning point of y.
+
+    Between two zeros of v the height y is monotone, and between two turning
+    times of v (known in closed form) v is monotone, so probing at those times
+    brackets every zero of v and every crossing of zeta: nothing is missed,
+    however short the flight (grazing launches) or however many its loops.
+    """
+
+    def __init__(self, fl, zeta):
+        self.fl, self.zeta = fl, zeta
+        k = fl.kappa
+        c0k = k * fl.w0 + 1j                       # kappa (w0 - w_inf)
+        self.v_inf = -fl.alpha / abs(k) ** 2
+        self.c = c0k / (k * k)                     # y = v_inf t + Im c - Im(c e^{-kappa t})
+        self.period = 2.0 * math.pi / fl.beta if fl.alpha == 0.0 else math.inf
+        self.tol = 1e-14 * (1.0 + abs(zeta))       # a touch this close counts as landing
+        self.turns = _Turns(fl)
+        self.probes_used = 0
+
+    def g(self, t):
+        return self.fl.y(t) - self.zeta
+
+    def _never_again(self, t):
+        """True when y stays below zeta for every time after t."""
+        a = self.fl.alpha
+        if a == 0.0:                               # periodic: one period decides
+            return t > 1.000001 * self.period
+        # upper envelope of y, decreasing in t
+        return self.v_inf * t + self.c.imag + abs(self.c) * math.exp(-a * t) < self.zeta
+
+    def segment(self, t_a, y_a, sign, at_v_zero, h=0.5):
+        """Follow y from t_a (rising if sign > 0) to its next turn or to landing.
+
+        Returns ("land", T), ("turn", t_b) or ("never", None).
+        """
+        fl = self.fl
+        descending_above = sign < 0.0 and y_a >= self.zeta
+        # at a zero of v, v cannot vanish again before its next turning time
+        v_quiet_until = next(self.turns.after(t_a), math.inf) if at_v_zero else t_a
+        prev = t_a
+        for t in _probes(self.turns.after(t_a), t_a, h):
+            self.probes_used += 1
+            if self.probes_used > 50 * MAX_TURNS:
+                break
+            if t > v_quiet_until or not at_v_zero:
+                vt = fl.v(t)
+                if sign * vt <= 0.0:
+                    t_b = t if vt == 0.0 else _root(fl.v, prev, t)
+                    if descending_above:
+                        g_b = self.g(t_b)
+                        if g_b <= self.tol:
+                            return "land", (t_b if g_b >= 0.0 else _root(self.g, prev, t_b))
+                    return "turn", t_b
+            if descending_above:
+                gt = self.g(t)
+                if gt <= 0.0:
+                    return "land", (t if gt == 0.0 else _root(self.g, prev, t))
+            elif self._never_again(t):
+                return "never", None
+            prev = t
+        return "never", None
+
+
+def _land_linear(alpha, beta, w0, zeta, dw0=None):
+    fl = _LinearFlight(alpha, beta, w0)
+    if fl.kappa * w0 + 1j == 0:                   # lift balances gravity: level flight
+        raise NoLandingError(
+            "lift exactly balances gravity at this launch: the projectile flies level "
+            f"forever and never comes down to zeta = {zeta:.6g}")
+    walk = _LinearLanding(fl, zeta)
+    if w0.imag != 0.0:
+        sign = math.copysign(1.0, w0.imag)
+    else:
+        first = next(walk.turns.after(0.0), None)
+        sign = -1.0 if first is None else math.copysign(1.0, fl.v(first))
+    t_a, y_a, at_v_zero = 0.0, 0.0, w0.imag == 0.0
+    apex_t, apex_y = 0.0, 0.0
+    for _ in range(MAX_TURNS):
+        kind, t = walk.segment(t_a, y_a, sign, at_v_zero)
+        if kind == "land":
+            T = t
+            break
+        if kind == "never":
+            raise _no_landing(zeta, apex_y, "" if alpha > 0.0 else
+                              ": its loops repeat without reaching it")
+        y_b = fl.y(t)
+        if sign > 0.0 and y_b > apex_y:
+            apex_t, apex_y = t, y_b
+        t_a, y_a, sign, at_v_zero = t, y_b, -sign, True
+    else:
+        raise NoLandingError(
+            f"the flight turns more than {MAX_TURNS} times without coming down to "
+            f"zeta = {zeta:.6g}")
+    z, w, tp1 = fl.state(T)
+    za = fl.state(apex_t)[0]
+    dx = dy = math.nan
+    if dw0 is not None:
+        dz = dw0 * tp1                                # z depends linearly on w0
+        dx, dy = dz.real, dz.imag
+    return Landing(T, z.real, w.real, w.imag, apex_t, za.real, apex_y, dx, dy)
+
+
+# --------------------------------------------------------------------------
+# quadratic law, Eq. 4
+def _rhs_quadratic(eps_d, eps_l, with_sens):
+    def rhs(t, s):
+        x, y, u, v = s[0], s[1], s[2], s[3]
+        q = math.sqrt(u * u + v * v)
+        du = -eps_d * q * u - eps_l * q * v
+        dv = -eps_d * q * v + eps_l * q * u - 1.0
+        if not with_sens:
+            return [u, v, du, dv]
+        xs, ys, us, vs = s[4], s[5], s[6], s[7]
+        if q > 0.0:
+            uu, uv, vv = u * u / q, u * v / q, v * v / q
+        else:
+            uu = uv = vv = 0.0
+        a11 = -eps_d * (q + uu) - eps_l * uv
+        a12 = -eps_d * uv - eps_l * (q + vv)
+        a21 = -eps_d * uv + eps_l * (q + uu)
+        a22 = -eps_d * (q + vv) + eps_l * uv
+        return [u, v, du, dv, us, vs, a11 * us + a12 * vs, a21 * us + a22 * vs]
+    return rhs
+
+
+def _quadratic_time_bound(model, zeta):
+    return 60.0 + 6.0 * abs(zeta) * (1.0 + math.sqrt(model.eps_d)) + 40.0 * model.eps_l
+
+
+class _QuadraticSolution:
+    """A quadratic-law flight to landing, possibly in two integration stages."""
+
+    def __init__(self, stages, T, s_land, apex):
+        self.stages, self.T, self.s_land, self.apex = stages, T, s_land, apex
+
+    def __call__(self, t):
+        """States (rows x, y, u, v, ...) at the times ``t`` from the dense output."""
+        t = np.asarray(t, dtype=float)
+        out = np.empty((len(self.s_land), t.size))
+        for k, st in enumerate(self.stages):
+            lo, hi = st.t[0], st.t[-1]
+            mask = (t >= lo) & ((t <= hi) if k == len(self.stages) - 1 else (t < hi))
+            if mask.any():
+                out[:, mask] = st.sol(t[mask])
+        return out
+
+
+def _integrate_quadratic(model, w0, zeta, dw0=None, dense=False):
+    """Integrate Eq. 4 from launch to landing at y = zeta (first downward crossing)."""
+    with_sens = dw0 is not None
+    s0 = [0.0, 0.0, w0.real, w0.imag]
+    if with_sens:
+        s0 += [0.0, 0.0, dw0.real, dw0.imag]
+    rhs = _rhs_quadratic(model.eps_d, model.eps_l, with_sens)
+
+    def land(t, s):
+        return s[1] - zeta
+    land.terminal, land.direction = True, -1.0
+
+    def apex(t, s):
+        return s[3]
+    apex.direction = -1.0
+    t_end = _quadratic_time_bound(model, zeta)
+    stages, apexes = [], []
+    t0 = 0.0
+    if model.eps_l == 0.0 and zeta > 0.0 and w0.imag > 0.0:
+        # without lift there is one apex: stop there if it is below zeta
+        apex.terminal = True
+        st = solve_ivp(rhs, (0.0, t_end), s0, method="DOP853", rtol=RTOL, atol=ATOL,
+                       events=(apex,), dense_output=dense)
+        _check_status(st)
+        if not len(st.t_events[0]):
+            raise _no_landing(zeta, 0.0, f" within the time limit t = {t_end:.4g}")
+        s_apex = st.y_events[0][0]
+        apexes.append((float(st.t_events[0][0]), float(s_apex[0]), float(s_apex[1])))
+        if s_apex[1] < zeta:
+            raise _no_landing(zeta, float(s_apex[1]))
+        stages.append(st)
+        t0, s0 = float(st.t_events[0][0]), s_apex
+        apex.terminal = False
+    st = solve_ivp(rhs, (t0, t_end), s0, method="DOP853", rtol=RTOL, atol=ATOL,
+                   events=(land, apex), dense_output=dense)
+    _check_status(st)
+    stages.append(st)
+    landed = len(st.t_events[0]) > 0
+    T = float(st.t_events[0][0]) if landed else math.inf
+    apexes += [(float(t), float(s[0]), float(s[1]))
+               for t, s in zip(st.t_events[1], st.y_events[1]) if t <= T]
+    best = max(apexes, key=lambda a: a[2], default=(0.0, 0.0, 0.0))
+    if best[2] < 0.0:
+        best = (0.0, 0.0, 0.0)
+    if not landed:
+        raise _no_landing(zeta, best[2], f" within the time limit t = {t_end:.4g}")
+    return _QuadraticSolution(stages, T, st.y_events[0][0], best)
+
+
+def _check_status(st):
+    if st.status == -1:
+        raise ConvergenceError(f"the quadratic-law integration failed: {st.message}")
+
+
+def _land_quadratic(model, w0, zeta, dw0=None):
+    sol = _integrate_quadratic(model, w0, zeta, dw0)
+    s, T, best = sol.s_land, sol.T, sol.apex
+    dx = dy = math.nan
+    if dw0 is not None:
+        dx, dy = float(s[4]), float(s[5])
+    return Landing(T, float(s[0]), float(s[2]), float(s[3]), best[0], best[1], best[2], dx, dy)
+
+
+# --------------------------------------------------------------------------
+def land(model, w0, zeta, dw0=None):
+    """Landing of ``model`` launched with complex velocity ``w0`` (internal).
+
+    ``dw0`` is the derivative of the launch velocity with respect to a launch
+    parameter; when given, the Landing carries dx, dy and thus ``slope``.
+    """
+    if isinstance(model, Vacuum):
+        return _land_vacuum(w0, zeta, dw0)
+    if isinstance(model, LinearAero):
+        if model.alpha == 0.0 and model.beta == 0.0:
+            return _land_vacuum(w0, zeta, dw0)
+        return _land_linear(model.alpha, model.beta, w0, zeta, dw0)
+    return _land_quadratic(model, w0, zeta, dw0)
+
+
+def launch_velocity(theta, speed=1.0):
+    """Complex launch velocity speed * e^{i theta}."""
+    return complex(speed * math.cos(theta), speed * math.sin(theta))
+
+
+def _checked(model, theta, zeta, speed):
+    check_model(model)
+    return check_angle("theta", theta), check_zeta(zeta), check_speed(speed)
+
+
+def flight_time(model, theta, zeta=0.0, *, speed=1.0):
+    """Time from launch to landing at height ``zeta``.
+
+    Parameters
+    ----------
+    model : Vacuum, LinearAero or QuadraticAero
+    theta : float
+        Launch angle in radians, in [0, pi/2].
+    zeta : float
+        Landing height minus launch height (units q_i^2/g), in [-1000, 0.5].
+    speed : float
+        Launch speed in units of the reference speed (1 for the paper's scaling).
+
+    Returns
+    -------
+    float
+        Flight time T in units of q_i/g.
+
+    Raises
+    ------
+    NoLandingError
+        If the flight never comes back down to ``zeta``.
+
+    Examples
+    --------
+    >>> round(flight_time(Vacuum(), 0.5235987755982988), 12)   # 2 sin 30 deg
+    1.0
+    """
+    theta, zeta, speed = _checked(model, theta, zeta, speed)
+    return land(model, launch_velocity(theta, speed), zeta).T
+
+
+def flight_range(model, theta, zeta=0.0, *, speed=1.0):
+    """Horizontal distance from launch to landing at height ``zeta``.
+
+    The flight range L of the paper's Step 3 (Eq. 15 for lift alone).  Same
+    parameters as :func:`flight_time`; the result is in units of q_i^2/g and can
+    be negative for a flight that loops backwards.
+
+    Examples
+    --------
+    >>> round(flight_range(Vacuum(), 0.7853981633974483), 12)   # sin 90 deg
+    1.0
+    """
+    theta, zeta, speed = _checked(model, theta, zeta, speed)
+    return land(model, launch_velocity(theta, speed), zeta).x
+
+
+def trajectory(model, theta, zeta=0.0, *, speed=1.0, n=201):
+    """The sampled flight from launch to landing.
+
+    Parameters
+    ----------
+    model, theta, zeta, speed
+        As in :func:`flight_time`.
+    n : int
+        Number of samples, evenly spaced in time, launch and landing included.
+
+    Returns
+    -------
+    Trajectory
+
+    Examples
+    --------
+    >>> tr = trajectory(LinearAero(0.1), 0.7)
+    >>> tr.y[-1] == 0.0 and tr.range > 0
+    True
+    """
+    from ._validate import check_int
+    theta, zeta, speed = _checked(model, theta, zeta, speed)
+    n = check_int("n", n, 2, 1_000_000)
+    w0 = launch_velocity(theta, speed)
+    if isinstance(model, QuadraticAero):
+        sol = _integrate_quadratic(model, w0, zeta, dense=True)
+        T, best = sol.T, sol.apex
+        t = np.linspace(0.0, T, n)
+        s = sol(t)
+        s[:, -1] = sol.s_land[:4]
+        x, y, u, v = s[0], s[1], s[2], s[3]
+        y[-1] = zeta
+        info = Landing(T, float(x[-1]), float(u[-1]), float(v[-1]), *best)
+    else:
+        info = land(model, w0, zeta)
+        t = np.linspace(0.0, info.T, n)
+        z, w = _linear_arrays(model, w0, t)
+        x, y, u, v = z.real, z.imag, w.real, w.imag
+        x[-1], y[-1] = info.x, zeta
+    return Trajectory(t=t, x=x, y=y, u=u, v=v, range=float(info.x), flight_time=float(info.T),
+                      apex_x=float(info.apex_x), apex_y=float(info.apex_y), theta=theta,
+                      zeta=zeta, speed=speed, model=model)
+
+
+def _linear_arrays(model, w0, t):
+    """Vectorised closed form (Vacuum or LinearAero) at the times ``t``."""
+    if isinstance(model, Vacuum):
+        return w0 * t - 0.5j * t * t, w0 - 1j * t
+    fl = _LinearFlight(model.alpha, model.beta, w0)
+    out = [fl.state(float(ti)) for ti in t]
+    z = np.array([o[0] for o in out], dtype=complex)
+    w = np.array([o[1] for o in out], dtype=complex)
+    return z, w

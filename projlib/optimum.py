@@ -1,0 +1,325 @@
+"""The optimum projection angle: the launch angle of the longest flight.
+
+The paper's Step 4 (Eq. 7): dL/dtheta = 0.  The derivative is exact: for the
+closed-form models it follows from z(t) being linear in the launch velocity;
+for the quadratic law from the variational equations integrated with the
+flight.  With dL/dp = x_p + u(T) T_p and T_p = -y_p / v(T), the optimum is
+the root of dL/dp, found by Brent's method inside a bracket, so it is as
+accurate as the derivative (not the square root of the range's precision, as
+a maximisation of L alone would be).
+
+With ``gamma > 0`` it is the extended projection model of Sec. 4 (Eqs. 17-18):
+the launch velocity is V + w e^{i psi} with gamma = V/w, everything in units
+of w, and the optimum is taken over the projection angle psi; it combines
+with drag and lift as well.
+"""
+import math
+from dataclasses import dataclass
+
+from scipy.optimize import brentq
+
+from . import flight as _fl
+from ._validate import check_real
+from .errors import ConvergenceError, NoLandingError, ParameterError
+from .models import LinearAero, QuadraticAero, Vacuum
+
+HALF_PI = 0.5 * math.pi
+#: Number of angles probed for the global maximum when lift can make the range
+#: multimodal or discontinuous.
+SCAN_POINTS = 24
+#: Lift parameter from which the range is scanned for several maxima.
+SCAN_LIFT = 0.2
+_XTOL = 1e-15
+
+
+@dataclass(frozen=True)
+class Optimum:
+    """The longest flight of a model.
+
+    Attributes
+    ----------
+    theta, theta_deg : float
+        Optimum launch angle seen from the ground (rad, degrees).
+    range, flight_time : float
+        Range and flight time at the optimum.
+    psi, psi_deg : float
+        Optimum projection angle relative to the moving platform (run-up
+        model); equal to theta when gamma = 0.
+    speed : float
+        Launch speed at the optimum (1 unless gamma > 0, Eq. 18).
+    slope : float
+        dL/dpsi at the returned angle (0 up to rounding at a stationary point).
+    gamma, zeta : float
+        The run-up speed ratio and landing height used.
+    method : str
+        How the optimum was found: ``"closed form ..."``, ``"stationary point"``
+        (root of dL/dpsi), or ``"boundary theta = 0"`` (strong lift).
+    evaluations : int
+        Number of flights computed.
+    model : object
+    """
+
+    theta: float
+    theta_deg: float
+    range: float
+    flight_time: float
+    psi: float
+    psi_deg: float
+    speed: float
+    slope: float
+    gamma: float
+    zeta: float
+    method: str
+    evaluations: int
+    model: object
+
+
+class _Problem:
+    """Range and slope as functions of the launch parameter p (theta or psi)."""
+
+    def __init__(self, model, zeta, gamma):
+        self.model, self.zeta, self.gamma = model, zeta, gamma
+        self.evaluations = 0
+        self._cache = {}
+
+    def velocity(self, p):
+        e = complex(math.cos(p), math.sin(p))
+        if self.gamma == 0.0:
+            return e, 1j * e
+        return self.gamma + e, 1j * e
+
+    def landing(self, p):
+        """Landing at p, or None when the flight never comes down to zeta."""
+        if p in self._cache:
+            return self._cache[p]
+        self.evaluations += 1
+        w0, dw0 = self.velocity(p)
+        try:
+            res = _fl.land(self.model, w0, self.zeta, dw0)
+        except NoLandingError:
+            res = None
+        self._cache[p] = res
+        return res
+
+    def slope(self, p):
+        res = self.landing(p)
+        if res is None:
+            raise _Infeasible(p)
+        return res.slope
+
+
+class _Infeasible(Exception):
+    pass
+
+
+def _lift(model):
+    if isinstance(model, LinearAero):
+        return model.beta
+    if isinstance(model, QuadraticAero):
+        return model.eps_l
+    return 0.0
+
+
+def _initial_guess(model, zeta, gamma):
+    """A cheap starting angle: the vacuum optimum with first-order corrections."""
+    if gamma > 0.0:
+        # Eq. 19 with zeta: cos(psi) from the vacuum run-up model is a fine start
+        c = math.sqrt(max(1.0 - 2.0 * zeta, 0.0) / (2.0 - 2.0 * zeta))
+        p = math.acos(min(1.0, c)) + 0.4 * math.atan(gamma)
+        return min(max(p, 0.05), HALF_PI - 0.05)
+    p = math.asin(1.0 / math.sqrt(2.0 - 2.0 * zeta))
+    if isinstance(model, LinearAero):
+        p -= math.sqrt(2.0) / 6.0 * model.alpha / (1.0 + model.alpha) + math.sqrt(2.0) / 4.0 * model.beta
+    elif isinstance(model, QuadraticAero):
+        p -= 0.105 * model.eps_d / (1.0 + model.eps_d) + 0.36 * model.eps_l
+    return min(max(p, 0.02), HALF_PI - 0.02)
+
+
+def _feasible_low(prob):
+    """Smallest launch parameter whose flight reaches zeta (zeta > 0 only)."""
+    if prob.landing(HALF_PI) is None:
+        raise _fl.ZetaAboveApexError(
+            f"zeta must be below the highest reachable apex of this model, got {prob.zeta:.6g}")
+    if prob.zeta <= 0.0 or prob.landing(0.0) is not None:
+        return 0.0
+    lo, hi = 0.0, HALF_PI            # lo infeasible, hi feasible
+    while hi - lo > 1e-15 * (1.0 + hi):
+        mid = 0.5 * (lo + hi)
+        if prob.landing(mid) is None:
+            lo = mid
+        else:
+            hi = mid
+    return hi
+
+
+def _solve_stationary(prob, a, b):
+    """Root of dL/dp in [a, b] where the slope goes from + to -."""
+    try:
+        p = brentq(prob.slope, a, b, xtol=_XTOL, rtol=1e-15, maxiter=200)
+    except _Infeasible as exc:
+        raise NoLandingError(
+            f"the range is largest next to launches that never come down to zeta "
+            f"(near {math.degrees(exc.args[0]):.4g} deg): no finite optimum") from None
+    except (RuntimeError, ValueError) as exc:
+        raise ConvergenceError(f"the optimum-angle search failed: {exc}") from exc
+    return p
+
+
+def _bracket_from_guess(prob, p0, lo, hi):
+    """Expand from p0 to a bracket [a, b] with slope(a) > 0 > slope(b), or a boundary."""
+    step = 0.02
+    s0 = prob.slope(p0)
+    if s0 == 0.0:
+        return p0, p0
+    direction = 1.0 if s0 > 0.0 else -1.0
+    a = p0
+    while True:
+        b = min(max(a + direction * step, lo), hi)
+        sb = prob.slope(b)
+        if sb == 0.0:
+            return b, b
+        if (sb > 0.0) != (direction > 0.0):
+            return (a, b) if direction > 0 else (b, a)
+        if b in (lo, hi):
+            return (b, b)                   # optimum at the boundary
+        a, step = b, 2.0 * step
+
+
+def _candidates_by_scan(prob, lo, hi):
+    """Brackets and boundary points from a coarse scan of the slope."""
+    n = SCAN_POINTS
+    ps = [lo + (hi - lo) * k / (n - 1) for k in range(n)]
+    if ps[0] == 0.0:
+        ps[0] = 0.0
+    lands = [prob.landing(p) for p in ps]
+    brackets, points = [], []
+    for (pa, la), (pb, lb) in zip(zip(ps, lands), zip(ps[1:], lands[1:])):
+        if la is None or lb is None:
+            continue
+        if la.slope > 0.0 >= lb.slope or (math.isnan(la.slope) and lb.slope < 0 and pa == lo):
+            brackets.append((pa, pb))
+    for p, res in zip(ps, lands):
+        if res is not None:
+            points.append(p)                 # keeps jumps and boundaries in play
+    return brackets, points
+
+
+def _boundary_value(prob, p):
+    res = prob.landing(p)
+    if res is None and p == 0.0:
+        res = prob.landing(1e-12)          # e.g. lift exactly balancing gravity
+    return res
+
+
+def optimum_angle(model, zeta=0.0, gamma=0.0):
+    """Optimum launch angle of ``model`` for landing height ``zeta``.
+
+    Parameters
+    ----------
+    model : Vacuum, LinearAero or QuadraticAero
+    zeta : float
+        Landing height minus launch height, in [-1000, 0.5); it must be below
+        the highest apex the model can reach.
+    gamma : float
+        Run-up speed ratio V/w >= 0 (Sec. 4).  With gamma > 0 every quantity
+        (speeds, eps_d, alpha, ..., zeta) is in units of the relative speed w.
+
+    Returns
+    -------
+    Optimum
+        theta (rad), theta_deg, range, flight_time, psi, psi_deg, method, ...
+
+    Raises
+    ------
+    ParameterError
+        Bad input, or zeta at or above the highest reachable apex.
+    NoLandingError
+        If the longest flights are those next to launches that never land.
+
+    Examples
+    --------
+    >>> round(optimum_angle(Vacuum()).theta_deg, 12)
+    45.0
+    >>> round(optimum_angle(LinearAero(alpha=0.0, beta=1.2)).theta, 12)
+    0.0
+    """
+    _fl.check_model(model)
+    zeta = check_real("zeta", zeta, _fl.ZETA_MIN, 0.5, high_open=True)
+    gamma = check_real("gamma", gamma, 0.0, 1e3)
+    vacuum_like = isinstance(model, Vacuum) or (
+        isinstance(model, LinearAero) and model.alpha == 0.0 and model.beta == 0.0)
+    prob = _Problem(model, zeta, gamma)
+    if vacuum_like and gamma == 0.0:
+        p = math.asin(1.0 / math.sqrt(2.0 - 2.0 * zeta))
+        return _result(prob, p, "closed form (Eq. 10)")
+    lo = _feasible_low(prob)
+    hi = HALF_PI
+    if _lift(model) >= SCAN_LIFT:
+        brackets, points = _candidates_by_scan(prob, lo, hi)
+        best = None
+        for a, b in brackets:
+            cand = _stationary_or_jump(prob, a, b)
+            best = _better(prob, best, cand)
+        for p in (lo, hi) + tuple(points):
+            best = _better(prob, best, (p, None))
+        if best is None:
+            raise NoLandingError(f"no launch angle comes back down to zeta = {zeta:.6g}")
+        p, method = best
+        if method is None:
+            method = _classify_point(prob, p, lo, hi)
+        return _result(prob, p, method)
+    p0 = min(max(_initial_guess(model, zeta, gamma), lo + 1e-3 * (hi - lo)), hi)
+    a, b = _bracket_from_guess(prob, p0, lo, hi)
+    if a == b:
+        return _result(prob, a, _classify_point(prob, a, lo, hi))
+    return _result(prob, _solve_stationary(prob, a, b), "stationary point")
+
+
+def _stationary_or_jump(prob, a, b):
+    p = _solve_stationary(prob, a, b)
+    res = prob.landing(p)
+    scale = abs(res.dx) + abs(res.u * res.dy / res.v) if res.v else math.inf
+    if abs(res.slope) <= 1e-6 * (1.0 + scale):
+        return p, "stationary point"
+    return p, "jump"
+
+
+def _better(prob, best, cand):
+    p, _ = cand
+    res = prob.landing(p)
+    if res is None:
+        return best
+    if best is None or res.x > prob.landing(best[0]).x:
+        return cand
+    return best
+
+
+def _classify_point(prob, p, lo, hi):
+    if p == 0.0:
+        return "boundary theta = 0"
+    if p == hi:
+        return "boundary psi = 90 deg" if prob.gamma > 0 else "boundary theta = 90 deg"
+    if p == lo:
+        return "boundary: lowest angle reaching zeta"
+    return "scan point"
+
+
+def _result(prob, p, method):
+    res = _boundary_value(prob, p)
+    if res is None:
+        raise NoLandingError(f"the optimum flight does not land at zeta = {prob.zeta:.6g}")
+    if method == "jump":
+        raise ConvergenceError(
+            f"the range jumps at {math.degrees(p):.6g} deg (the landing moves to another "
+            "dip of a looping flight); its supremum there is not attained by any flight")
+    if method == "scan point":
+        raise ConvergenceError(
+            f"the largest range found is at {math.degrees(p):.6g} deg, not at a stationary "
+            "point or boundary; the range is not smooth there")
+    w0, _ = prob.velocity(p)
+    theta = math.atan2(w0.imag, w0.real)
+    return Optimum(theta=theta, theta_deg=math.degrees(theta), range=float(res.x),
+                   flight_time=float(res.T), psi=p, psi_deg=math.degrees(p),
+                   speed=abs(w0), slope=float(res.slope) if res.v else math.nan,
+                   gamma=prob.gamma, zeta=prob.zeta, method=method,
+                   evaluations=prob.evaluations, model=prob.model)
