@@ -10,7 +10,7 @@ def _fmt(x):
 
 
 def check_real(name, value, low=-math.inf, high=math.inf, *,
-               low_open=False, high_open=False):
+               low_open=False, high_open=False, allowed=None):
     """Return ``value`` as a float, or raise ParameterError naming it.
 
     ``low``/``high`` are the bounds of the allowed interval; ``*_open`` makes
@@ -23,7 +23,7 @@ def check_real(name, value, low=-math.inf, high=math.inf, *,
     x = float(value)
     lo = "(" if low_open else "["
     hi = ")" if high_open else "]"
-    allowed = f"{lo}{_fmt(float(low))}, {_fmt(float(high))}{hi}"
+    allowed = allowed or f"{lo}{_fmt(float(low))}, {_fmt(float(high))}{hi}"
     if not math.isfinite(x):
         raise ParameterError(f"{name} must be a finite number in {allowed}, got {x!r}")
     if (x < low) or (low_open and x == low) or (x > high) or (high_open and x == high):
@@ -39,7 +39,7 @@ def check_angle(name, value):
             raise ParameterError(
                 f"{name} must be in [0, pi/2] radians (0 to 90 degrees), got {x:.6g} rad"
                 f" ({math.degrees(x):.4g} deg)")
-    return check_real(name, value, 0.0, math.pi / 2)
+    return check_real(name, value, 0.0, math.pi / 2, allowed="[0, pi/2] radians")
 
 
 def check_int(name, value, low, high):

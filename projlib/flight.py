@@ -170,26 +170,59 @@ def _phi(s):
     return em1 + 1.0, em1 / s, (em1 - s) / (s * s)
 
 
+def _kappa_w0_plus_i(alpha, beta, w0):
+    """kappa (w0 - w_inf) = kappa w0 + i, accurate when lift nearly balances gravity.
+
+    Its imaginary part 1 - beta u0 + alpha v0 cancels when beta u0 ~ 1; with
+    q = |w0| it is (1 - beta q) + beta v0^2/(q + u0) + alpha v0, free of that
+    cancellation for u0 >= 0.
+    """
+    u0, v0 = w0.real, w0.imag
+    q = abs(w0)
+    if u0 >= 0.0 and q > 0.0:
+        im = (1.0 - beta * q) + beta * (v0 * v0 / (q + u0)) + alpha * v0
+    else:
+        im = 1.0 - beta * u0 + alpha * v0
+    return complex(alpha * u0 + beta * v0, im)
+
+
 class _LinearFlight:
-    """Closed-form state of the linearized model for one launch velocity w0."""
+    """Closed-form state of the linearized model for one launch velocity w0.
+
+    Two exact forms, chosen for conditioning: near vacuum (|kappa| |w0| small)
+    z = w0 t phi1(s) - i t^2 phi2(s); otherwise z = w_inf t + c0 t phi1(s) with
+    the terminal velocity w_inf = -i/kappa and c0 = w0 - w_inf, which stays
+    accurate when lift nearly balances gravity (c0 -> 0).
+    """
 
     def __init__(self, alpha, beta, w0):
         self.alpha, self.beta, self.w0 = alpha, beta, w0
-        self.kappa = complex(alpha, -beta)
+        self.kappa = k = complex(alpha, -beta)
+        self.c0k = _kappa_w0_plus_i(alpha, beta, w0)
+        self.near_vacuum = abs(k) * max(abs(w0), 1.0) < 0.5
+        if not self.near_vacuum:
+            self.w_inf = -1j / k
+            self.c0 = self.c0k / k
 
     def state(self, t):
         """(z, w, t*phi1) at time t."""
         e, p1, p2 = _phi(-self.kappa * t)
         tp1 = t * p1
-        return self.w0 * tp1 - 1j * t * t * p2, self.w0 * e - 1j * tp1, tp1
+        if self.near_vacuum:
+            return self.w0 * tp1 - 1j * t * t * p2, self.w0 * e - 1j * tp1, tp1
+        return self.w_inf * t + self.c0 * tp1, self.w_inf + self.c0 * e, tp1
 
     def y(self, t):
         e, p1, p2 = _phi(-self.kappa * t)
-        return (self.w0 * p1).imag * t - t * t * p2.real
+        if self.near_vacuum:
+            return (self.w0 * p1).imag * t - t * t * p2.real
+        return self.w_inf.imag * t + (self.c0 * p1).imag * t
 
     def v(self, t):
         e, p1, _ = _phi(-self.kappa * t)
-        return (self.w0 * e).imag - t * p1.real
+        if self.near_vacuum:
+            return (self.w0 * e).imag - t * p1.real
+        return self.w_inf.imag + (self.c0 * e).imag
 
     def v_turning_times(self):
         """Times t > 0 where dv/dt = 0, in order (none when beta = 0).
@@ -199,8 +232,7 @@ class _LinearFlight:
         """
         if self.beta == 0.0:
             return
-        k = self.kappa
-        c0k = k * self.w0 + 1j                      # (w0 - w_inf) * kappa
+        k, c0k = self.kappa, self.c0k
         if c0k == 0:
             return
         phase = cmath.phase(c0k) - cmath.phase(k) + math.atan2(self.alpha, self.beta)
@@ -265,10 +297,13 @@ class _LinearLanding:
 
     def __init__(self, fl, zeta):
         self.fl, self.zeta = fl, zeta
-        k = fl.kappa
-        c0k = k * fl.w0 + 1j                       # kappa (w0 - w_inf)
-        self.v_inf = -fl.alpha / abs(k) ** 2
-        self.c = c0k / (k * k)                     # y = v_inf t + Im c - Im(c e^{-kappa t})
+        k, c0k = fl.kappa, fl.c0k
+        # y = v_inf t + Im c - Im(c e^{-kappa t}); near vacuum these are huge and
+        # unused (such a flight falls at once)
+        self.envelope = fl.alpha > 0.0 and not fl.near_vacuum
+        if self.envelope:
+            self.v_inf = -fl.alpha / abs(k) ** 2
+            self.c = c0k / (k * k)
         self.period = 2.0 * math.pi / fl.beta if fl.alpha == 0.0 else math.inf
         self.tol = 1e-14 * (1.0 + abs(zeta))       # a touch this close counts as landing
         self.turns = _Turns(fl)
@@ -282,6 +317,8 @@ class _LinearLanding:
         a = self.fl.alpha
         if a == 0.0:                               # periodic: one period decides
             return t > 1.000001 * self.period
+        if not self.envelope:
+            return False
         # upper envelope of y, decreasing in t
         return self.v_inf * t + self.c.imag + abs(self.c) * math.exp(-a * t) < self.zeta
 
@@ -320,7 +357,7 @@ class _LinearLanding:
 
 def _land_linear(alpha, beta, w0, zeta, dw0=None):
     fl = _LinearFlight(alpha, beta, w0)
-    if fl.kappa * w0 + 1j == 0:                   # lift balances gravity: level flight
+    if fl.c0k == 0:                               # lift balances gravity: level flight
         raise NoLandingError(
             "lift exactly balances gravity at this launch: the projectile flies level "
             f"forever and never comes down to zeta = {zeta:.6g}")

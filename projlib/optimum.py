@@ -102,10 +102,14 @@ class _Problem:
         return res
 
     def slope(self, p):
+        """dL/dp; at a grazing launch (T = 0, where the formula is 0/0) its limit."""
         res = self.landing(p)
         if res is None:
             raise _Infeasible(p)
-        return res.slope
+        s = res.slope
+        if math.isnan(s) and p == 0.0:
+            s = self.slope(1e-9)
+        return s
 
 
 class _Infeasible(Exception):
@@ -136,14 +140,19 @@ def _initial_guess(model, zeta, gamma):
 
 
 def _feasible_low(prob):
-    """Smallest launch parameter whose flight reaches zeta (zeta > 0 only)."""
+    """A launch parameter just above the lowest one whose flight reaches zeta.
+
+    Only zeta > 0 has such a limit.  Found by bisection to 1e-6 rad: the
+    optimum lies well inside, since dL/dp -> +inf where the apex just reaches
+    zeta, and the bracketing below treats unreachable angles as 'go up'.
+    """
     if prob.landing(HALF_PI) is None:
         raise _fl.ZetaAboveApexError(
             f"zeta must be below the highest reachable apex of this model, got {prob.zeta:.6g}")
     if prob.zeta <= 0.0 or prob.landing(0.0) is not None:
         return 0.0
     lo, hi = 0.0, HALF_PI            # lo infeasible, hi feasible
-    while hi - lo > 1e-15 * (1.0 + hi):
+    while hi - lo > 1e-6:
         mid = 0.5 * (lo + hi)
         if prob.landing(mid) is None:
             lo = mid
@@ -196,7 +205,7 @@ def _candidates_by_scan(prob, lo, hi):
     for (pa, la), (pb, lb) in zip(zip(ps, lands), zip(ps[1:], lands[1:])):
         if la is None or lb is None:
             continue
-        if la.slope > 0.0 >= lb.slope or (math.isnan(la.slope) and lb.slope < 0 and pa == lo):
+        if prob.slope(pa) > 0.0 >= prob.slope(pb):
             brackets.append((pa, pb))
     for p, res in zip(ps, lands):
         if res is not None:
@@ -205,9 +214,18 @@ def _candidates_by_scan(prob, lo, hi):
 
 
 def _boundary_value(prob, p):
+    """Landing at p; at p = 0 the limit p -> 0+ if the flight at 0 never lands
+    (lift exactly balancing gravity keeps it level for ever)."""
     res = prob.landing(p)
-    if res is None and p == 0.0:
-        res = prob.landing(1e-12)          # e.g. lift exactly balancing gravity
+    if res is None and p == 0.0 and prob.zeta <= 0.0:
+        h = 1e-7
+        r1, r2 = prob.landing(h), prob.landing(2.0 * h)
+        if r1 is None or r2 is None:
+            return None
+        # Richardson extrapolation of the smooth limit, error O(h^2)
+        res = _fl.Landing(2.0 * r1.T - r2.T, 2.0 * r1.x - r2.x, r1.u, r1.v, r1.apex_t,
+                          r1.apex_x, r1.apex_y, 2.0 * r1.dx - r2.dx, 2.0 * r1.dy - r2.dy)
+        prob._cache[p] = res
     return res
 
 
@@ -286,10 +304,10 @@ def _stationary_or_jump(prob, a, b):
 
 def _better(prob, best, cand):
     p, _ = cand
-    res = prob.landing(p)
+    res = _boundary_value(prob, p)
     if res is None:
         return best
-    if best is None or res.x > prob.landing(best[0]).x:
+    if best is None or res.x > _boundary_value(prob, best[0]).x:
         return cand
     return best
 

@@ -1,0 +1,203 @@
+"""Flights: closed forms against independent integrations, invariants, errors."""
+import math
+
+import numpy as np
+import pytest
+from hypothesis import assume, given, strategies as st
+from scipy.integrate import solve_ivp
+
+import projlib as pl
+from projlib.errors import NoLandingError, ParameterError
+
+QUARTER = math.pi / 4
+
+
+def integrate(rhs, theta, zeta=0.0, t_end=400.0):
+    """Independent reference: DOP853 at its tightest, landing by event."""
+    def land(t, s):
+        return s[1] - zeta
+    land.terminal, land.direction = True, -1
+    sol = solve_ivp(lambda t, s: [s[2], s[3], *rhs(s[2], s[3])], (0, t_end),
+                    [0, 0, math.cos(theta), math.sin(theta)], method="DOP853",
+                    rtol=1e-13, atol=1e-15, events=land, dense_output=True)
+    return sol.t_events[0][0], sol.y_events[0][0], sol
+
+
+def linear_rhs(a, b):
+    return lambda u, v: (-a * u - b * v, -a * v + b * u - 1.0)
+
+
+def quadratic_rhs(ed, el):
+    def f(u, v):
+        q = math.hypot(u, v)
+        return -ed * q * u - el * q * v, -ed * q * v + el * q * u - 1.0
+    return f
+
+
+# --- vacuum -----------------------------------------------------------------
+def test_vacuum_range_is_sin_two_theta():
+    for th in (0.1, 0.5, QUARTER, 1.2):
+        assert pl.flight_range(pl.Vacuum(), th) == pytest.approx(math.sin(2 * th), rel=1e-15)
+        assert pl.flight_time(pl.Vacuum(), th) == pytest.approx(2 * math.sin(th), rel=1e-15)
+
+
+def test_vacuum_range_with_landing_height_follows_step_3():
+    th, z = 0.6, -0.4
+    s, c = math.sin(th), math.cos(th)
+    assert pl.flight_range(pl.Vacuum(), th, z) == pytest.approx(c * (s + math.sqrt(s * s - 2 * z)), rel=1e-15)
+
+
+def test_vacuum_landing_above_apex_raises_no_landing_naming_the_apex():
+    with pytest.raises(NoLandingError, match="apex height 0.125"):
+        pl.flight_range(pl.Vacuum(), math.pi / 6, zeta=0.2)
+
+
+def test_zeta_above_apex_is_also_a_parameter_error():
+    with pytest.raises(ParameterError):
+        pl.flight_time(pl.LinearAero(0.2), 0.3, zeta=0.3)
+
+
+# --- linearized model, Eq. 9 --------------------------------------------------
+LINEAR_CASES = [(0.1, 0.0, 0.7, 0.0), (0.5, 0.3, 0.6, -0.3), (0.0, 0.5, 0.7, 0.0),
+                (1.0, 1.0, 0.3, 0.0), (0.05, 2.0, 0.5, -0.5), (3.0, 0.0, 1.2, -2.0),
+                (0.2, 0.1, 1.4, 0.2), (0.0, 0.9, 0.2, 0.0), (10.0, 0.5, 0.9, -1.0)]
+
+
+@pytest.mark.parametrize("a,b,th,z", LINEAR_CASES)
+def test_linearized_closed_form_equals_numerical_integration_of_eq9(a, b, th, z):
+    T, s, sol = integrate(linear_rhs(a, b), th, z)
+    tr = pl.trajectory(pl.LinearAero(a, b), th, z, n=50)
+    assert tr.flight_time == pytest.approx(T, rel=1e-11, abs=1e-13)
+    assert tr.range == pytest.approx(s[0], rel=1e-11, abs=1e-13)
+    ref = sol.sol(tr.t)
+    for got, want in zip((tr.x, tr.y, tr.u, tr.v), ref):
+        np.testing.assert_allclose(got, want, rtol=1e-10, atol=1e-11)
+
+
+def test_linearized_without_drag_or_lift_is_vacuum():
+    assert pl.flight_range(pl.LinearAero(0, 0), 0.4, -0.2) == pl.flight_range(pl.Vacuum(), 0.4, -0.2)
+
+
+def test_tiny_aerodynamics_tends_to_vacuum_smoothly():
+    # near-vacuum form of the closed solution: no cancellation at alpha = 1e-12
+    got = pl.flight_range(pl.LinearAero(1e-12, 1e-12), 0.5)
+    assert got == pytest.approx(math.sin(1.0), rel=1e-11)
+
+
+def test_lift_alone_landing_matches_eq15_with_the_continuous_branch():
+    # Eq. 15, with T continuous in theta: beta T = 2 atan2(sin th, 1/beta - cos th)
+    for beta, th in [(0.3, 0.8), (0.9, 0.3), (0.8, 1.2), (1.5, 0.4)]:
+        T = 2.0 * math.atan2(math.sin(th), 1.0 / beta - math.cos(th)) / beta
+        L = (T / beta + ((math.cos(th) - 1 / beta) * math.sin(beta * T)
+                         - math.sin(th) * (1 - math.cos(beta * T))) / beta)
+        assert pl.flight_time(pl.LinearAero(0, beta), th) == pytest.approx(T, rel=1e-13)
+        assert pl.flight_range(pl.LinearAero(0, beta), th) == pytest.approx(L, rel=1e-12)
+
+
+def test_lift_exactly_balancing_gravity_flies_level_for_ever():
+    with pytest.raises(NoLandingError, match="flies level"):
+        pl.flight_range(pl.LinearAero(0.0, 1.0), 0.0)
+
+
+def test_near_balance_of_lift_and_gravity_keeps_full_precision():
+    # beta = 1, no drag: T = pi - theta, L = pi - theta - 2 sin theta exactly
+    for th in (1e-9, 1e-7, 1e-3):
+        assert pl.flight_time(pl.LinearAero(0, 1), th) == pytest.approx(math.pi - th, rel=1e-15)
+        assert pl.flight_range(pl.LinearAero(0, 1), th) == pytest.approx(
+            math.pi - th - 2 * math.sin(th), rel=1e-15)
+
+
+def test_grazing_launch_lands_after_a_tiny_flight():
+    # without lift T ~ 2 theta as theta -> 0; a fixed-step scan would miss it
+    for th in (1e-10, 1e-6):
+        T = pl.flight_time(pl.LinearAero(0.3, 0.2), th)
+        assert T == pytest.approx(2 * th / 0.8, rel=1e-3)
+
+
+def test_horizontal_launch_with_weak_lift_lands_at_once():
+    assert pl.flight_time(pl.LinearAero(0.1, 0.5), 0.0) == 0.0
+
+
+def test_lift_alone_cannot_reach_far_below_its_loops():
+    # without drag the linearized flight is a trochoid: its lowest point is bounded
+    with pytest.raises(NoLandingError, match="loops repeat"):
+        pl.flight_range(pl.LinearAero(0.0, 3.0), 0.8, zeta=-5.0)
+
+
+def test_weak_drag_with_strong_lift_loops_then_lands():
+    T, s, _ = integrate(linear_rhs(0.05, 2.0), 0.5, -0.5)
+    assert T > 20  # several loops
+    assert pl.flight_time(pl.LinearAero(0.05, 2.0), 0.5, -0.5) == pytest.approx(T, rel=1e-11)
+
+
+# --- quadratic law, Eq. 4 ------------------------------------------------------
+QUAD_CASES = [(1.0, 0.0, 0.7, 0.0), (0.3, 0.2, 0.5, -0.3), (0.0, 0.5, 0.9, 0.0),
+              (5.0, 0.0, 1.3, -1.0), (0.5, 1.2, 0.4, 0.0), (0.2, 0.0, 0.8, 0.1)]
+
+
+@pytest.mark.parametrize("ed,el,th,z", QUAD_CASES)
+def test_quadratic_law_matches_an_independent_integration(ed, el, th, z):
+    T, s, sol = integrate(quadratic_rhs(ed, el), th, z)
+    tr = pl.trajectory(pl.QuadraticAero(ed, el), th, z, n=30)
+    assert tr.flight_time == pytest.approx(T, rel=1e-10)
+    assert tr.range == pytest.approx(s[0], rel=1e-10, abs=1e-12)
+    np.testing.assert_allclose(tr.y, sol.sol(tr.t)[1], atol=1e-10)
+
+
+@given(el=st.floats(0.01, 0.9), th=st.floats(0.05, 1.5))
+def test_lift_does_no_work_so_speed_obeys_q2_equals_1_minus_2y(el, th):
+    tr = pl.trajectory(pl.QuadraticAero(0.0, el), th, n=40)
+    np.testing.assert_allclose(tr.u ** 2 + tr.v ** 2, 1.0 - 2.0 * tr.y, atol=1e-10)
+
+
+@given(ed=st.floats(0.0, 3.0), th=st.floats(0.1, 1.5), extra=st.floats(0.05, 2.0))
+def test_range_decreases_as_drag_grows(ed, th, extra):
+    for make in (pl.QuadraticAero, pl.LinearAero):
+        assert pl.flight_range(make(ed + extra), th) < pl.flight_range(make(ed), th)
+
+
+@given(a=st.floats(0.0, 2.0), b=st.floats(0.0, 0.7), th=st.floats(0.05, 1.5),
+       z=st.floats(-2.0, 0.0))
+def test_linearized_landing_is_on_zeta_and_descending(a, b, th, z):
+    m = pl.LinearAero(a, b)
+    tr = pl.trajectory(m, th, z, n=400)
+    assert tr.v[-1] <= 0.0
+    # never below zeta before landing (first crossing), up to rounding
+    assert np.all(tr.y[1:-1] > z - 1e-12)
+
+
+def test_trajectory_records_the_apex():
+    tr = pl.trajectory(pl.QuadraticAero(0.4), 0.9)
+    assert tr.apex_y == pytest.approx(tr.y.max(), abs=1e-4)
+    assert tr.y[-1] == 0.0 and tr.x[-1] == tr.range
+    assert tr.landing_angle > 0.9  # drag makes the descent steeper than the launch
+
+
+def test_quadratic_law_without_lift_stops_at_an_apex_below_zeta():
+    with pytest.raises(NoLandingError, match="apex height"):
+        pl.flight_range(pl.QuadraticAero(0.5), 0.3, zeta=0.2)
+
+
+# --- arguments -----------------------------------------------------------------
+@pytest.mark.parametrize("theta", [-0.01, math.pi / 2 + 1e-9, math.nan, math.inf])
+def test_launch_angle_outside_zero_to_ninety_degrees_is_rejected(theta):
+    with pytest.raises(ParameterError, match=r"theta must be .*\[0, pi/2\]"):
+        pl.flight_range(pl.Vacuum(), theta)
+
+
+@pytest.mark.parametrize("zeta", [0.6, -2000.0, math.nan])
+def test_landing_height_outside_its_range_is_rejected(zeta):
+    with pytest.raises(ParameterError, match="zeta"):
+        pl.flight_time(pl.QuadraticAero(0.1), 0.5, zeta)
+
+
+def test_model_must_be_a_projlib_model():
+    with pytest.raises(ParameterError, match="model must be"):
+        pl.flight_range("vacuum", 0.5)
+
+
+@given(st.one_of(st.floats(allow_nan=True), st.text(max_size=3), st.none()))
+def test_random_bad_angles_never_give_a_silent_nan(theta):
+    assume(not (isinstance(theta, float) and 0.0 <= theta <= math.pi / 2))
+    with pytest.raises(ParameterError, match="theta"):
+        pl.flight_time(pl.LinearAero(0.1), theta)
