@@ -246,7 +246,7 @@ class _LinearFlight:
 
 def _root(f, a, b):
     try:
-        return brentq(f, a, b, xtol=_XTOL, rtol=_RTOL_ROOT, maxiter=400)
+        return brentq(f, a, b, xtol=_XTOL, rtol=_RTOL_ROOT, maxiter=2200)
     except (RuntimeError, ValueError) as exc:     # pragma: no cover - defensive
         raise ConvergenceError(f"root finding on [{a:.6g}, {b:.6g}] failed: {exc}") from exc
 
@@ -454,11 +454,18 @@ def _integrate_quadratic(model, w0, zeta, dw0=None, dense=False):
     def apex(t, s):
         return s[3]
     apex.direction = -1.0
+    if (w0.imag == 0.0 and model.eps_d == 0.0
+            and model.eps_l * abs(w0) * w0.real == 1.0):
+        raise NoLandingError(
+            "lift exactly balances gravity at this launch: the projectile flies level "
+            f"forever and never comes down to zeta = {zeta:.6g}")
     t_end = _quadratic_time_bound(model, zeta)
     stages, apexes = [], []
     t0 = 0.0
-    if model.eps_l == 0.0 and zeta > 0.0 and w0.imag > 0.0:
-        # without lift there is one apex: stop there if it is below zeta
+    if w0.imag > 0.0:
+        # Rise to the first apex without a landing event: y only grows before
+        # it, and a landing event at the launch point (y = zeta = 0 at t = 0)
+        # would catch grazing launches at t = 0.
         apex.terminal = True
         st = solve_ivp(rhs, (0.0, t_end), s0, method="DOP853", rtol=RTOL, atol=ATOL,
                        events=(apex,), dense_output=dense)
@@ -467,25 +474,57 @@ def _integrate_quadratic(model, w0, zeta, dw0=None, dense=False):
             raise _no_landing(zeta, 0.0, f" within the time limit t = {t_end:.4g}")
         s_apex = st.y_events[0][0]
         apexes.append((float(st.t_events[0][0]), float(s_apex[0]), float(s_apex[1])))
-        if s_apex[1] < zeta:
-            raise _no_landing(zeta, float(s_apex[1]))
+        if s_apex[1] < zeta and model.eps_l == 0.0:
+            raise _no_landing(zeta, float(s_apex[1]))   # without lift, one apex only
         stages.append(st)
         t0, s0 = float(st.t_events[0][0]), s_apex
         apex.terminal = False
+    def bottom(t, s):
+        return s[3]
+    bottom.direction = 1.0
     st = solve_ivp(rhs, (t0, t_end), s0, method="DOP853", rtol=RTOL, atol=ATOL,
-                   events=(land, apex), dense_output=dense)
+                   events=(land, apex, bottom), dense_output=True)
     _check_status(st)
     stages.append(st)
-    landed = len(st.t_events[0]) > 0
-    T = float(st.t_events[0][0]) if landed else math.inf
+    T, s_land = _first_landing(st, t0, zeta)
     apexes += [(float(t), float(s[0]), float(s[1]))
                for t, s in zip(st.t_events[1], st.y_events[1]) if t <= T]
     best = max(apexes, key=lambda a: a[2], default=(0.0, 0.0, 0.0))
     if best[2] < 0.0:
         best = (0.0, 0.0, 0.0)
-    if not landed:
+    if s_land is None:
         raise _no_landing(zeta, best[2], f" within the time limit t = {t_end:.4g}")
-    return _QuadraticSolution(stages, T, st.y_events[0][0], best)
+    return _QuadraticSolution(stages, T, s_land, best)
+
+
+def _first_landing(st, t0, zeta):
+    """First descent to zeta: the landing event, or a lowest point at or below
+    zeta that the step-wise event detection passed over (a shallow dip inside
+    one step), or a lowest point that just touches zeta."""
+    T = float(st.t_events[0][0]) if len(st.t_events[0]) else math.inf
+    s_land = st.y_events[0][0] if len(st.t_events[0]) else None
+    tol = 1e-9 * (1.0 + abs(zeta))
+    turns = sorted([(float(t), 1) for t in st.t_events[1]] + [(float(t), -1) for t in st.t_events[2]])
+    t_top = t0
+    for (t, kind), sb in zip(turns, _states_at(st, turns)):
+        if t >= T:
+            break
+        if kind == 1:
+            t_top = t
+            continue
+        if t > t0 and sb[1] <= zeta + tol:
+            if sb[1] >= zeta - tol:
+                return t, sb                       # touches zeta at its lowest point
+            g = lambda tt: float(st.sol(tt)[1]) - zeta
+            tl = brentq(g, t_top, t, xtol=1e-300, rtol=_RTOL_ROOT)
+            return tl, st.sol(tl)
+    return T, s_land
+
+
+def _states_at(st, turns):
+    by_time = {float(t): s for t, s in zip(st.t_events[1], st.y_events[1])}
+    by_time.update({float(t): s for t, s in zip(st.t_events[2], st.y_events[2])})
+    return [by_time[t] for t, _ in turns]
 
 
 def _check_status(st):

@@ -288,8 +288,8 @@ def optimum_angle(model, zeta=0.0, gamma=0.0):
         return _result(prob, p, method)
     p0 = min(max(_initial_guess(model, zeta, gamma), lo + 1e-3 * (hi - lo)), hi)
     a, b = _bracket_from_guess(prob, p0, lo, hi)
-    if a == b:
-        return _result(prob, a, _classify_point(prob, a, lo, hi))
+    if a == b:   # a boundary, or the slope vanished exactly at a probe
+        return _result(prob, a, _classify_point(prob, a, lo, hi, "stationary point"))
     return _result(prob, _solve_stationary(prob, a, b), "stationary point")
 
 
@@ -312,14 +312,14 @@ def _better(prob, best, cand):
     return best
 
 
-def _classify_point(prob, p, lo, hi):
+def _classify_point(prob, p, lo, hi, interior="scan point"):
     if p == 0.0:
         return "boundary theta = 0"
     if p == hi:
         return "boundary psi = 90 deg" if prob.gamma > 0 else "boundary theta = 90 deg"
     if p == lo:
         return "boundary: lowest angle reaching zeta"
-    return "scan point"
+    return interior
 
 
 def _result(prob, p, method):

@@ -20,9 +20,10 @@ On ``0 <= c <= 1`` (for ``gamma >= 0`` and ``zeta < 1/2``) its left side rises
 strictly from ``2 zeta - 1 < 0`` to ``(1 + gamma)**2 > 0`` (its derivative
 ``6 gamma c**2 + 2 (gamma**2 + 2 - 2 zeta) c`` is positive for ``c > 0``), so
 there is exactly one root there, and it is the optimum.  The paper's closed
-form Eq. 20 gives this root, but it is 0/0 at ``gamma = 0`` and loses digits
+form Eq. 20 gives this root, but it is 0/0 at ``gamma = 0``, loses digits
 when its arccos argument is near -1 (small or large ``gamma``, very negative
-``zeta``) or near +1 (``gamma`` near 1 with ``zeta`` near 0), see erratum 13.
+``zeta``), and near +1 (``gamma`` near 1 with ``zeta`` near 0) that argument
+rounds past 1 and gives NaN unless clipped (erratum 13).
 :func:`optimum` therefore uses Eq. 20 only where it was measured to be
 accurate to a few units in the last place and a safeguarded Newton iteration
 on Eq. 19 elsewhere.
@@ -57,7 +58,7 @@ ZETA_MIN = -1.0e6
 # zeta = 0, harmless once the arccos argument is clipped to 1).  Chosen by
 # measurement against a 40-digit root over gamma in [1e-10, 1e4] and
 # zeta in [-5, 0.49]: Eq. 20 is within 4 ulps of the true psi for x >= 0.8
-# (5.5 ulps from x = 0.5, 26 at 0.2, 1e4 at 1e-3, 1e12 at 1e-10); the Newton
+# (5.5 ulps from x = 0.5, 26 from 0.2, 1e4 from 1e-3, 1e12 below 1e-8); the Newton
 # route is within 3 ulps everywhere.
 _EQ20_X_LOW = 0.8
 

@@ -1,0 +1,43 @@
+"""The physics modules must not pull in sympy, matplotlib or ipywidgets (DESIGN.md §1).
+
+Each import runs in a fresh interpreter, so what other tests imported does not count.
+"""
+import importlib.util
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+HEAVY = ("sympy", "matplotlib", "ipywidgets")
+PHYSICS = ("models", "flight", "optimum", "formulas", "runup")
+
+
+def _package_dir():
+    spec = importlib.util.find_spec("projlib")   # locates the package without importing it
+    assert spec is not None and spec.submodule_search_locations, "projlib is not installed"
+    return Path(list(spec.submodule_search_locations)[0])
+
+
+def _heavy_modules_loaded_by(module):
+    code = (
+        "import importlib, json, sys\n"
+        f"importlib.import_module({module!r})\n"
+        f"print(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 0, f"import {module} failed:\n{proc.stderr}"
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+@pytest.mark.parametrize("name", PHYSICS)
+def test_physics_module_imports_without_sympy_matplotlib_or_ipywidgets(name):
+    if not (_package_dir() / f"{name}.py").exists():
+        pytest.skip(f"projlib/{name}.py does not exist yet")
+    assert _heavy_modules_loaded_by(f"projlib.{name}") == []
+
+
+def test_import_projlib_alone_loads_no_sympy_matplotlib_or_ipywidgets():
+    assert _heavy_modules_loaded_by("projlib") == []
