@@ -96,6 +96,7 @@ class Landing:
     apex_y: float
     dx: float = math.nan    # d x(T)/dp at fixed T, for a launch parameter p
     dy: float = math.nan    # d y(T)/dp at fixed T
+    dips: int = 0           # lowest points of y passed (above zeta) before landing
 
     @property
     def slope(self):
@@ -369,6 +370,7 @@ def _land_linear(alpha, beta, w0, zeta, dw0=None):
         sign = -1.0 if first is None else math.copysign(1.0, fl.v(first))
     t_a, y_a, at_v_zero = 0.0, 0.0, w0.imag == 0.0
     apex_t, apex_y = 0.0, 0.0
+    dips = 0
     for _ in range(MAX_TURNS):
         kind, t = walk.segment(t_a, y_a, sign, at_v_zero)
         if kind == "land":
@@ -380,6 +382,7 @@ def _land_linear(alpha, beta, w0, zeta, dw0=None):
         y_b = fl.y(t)
         if sign > 0.0 and y_b > apex_y:
             apex_t, apex_y = t, y_b
+        dips += sign < 0.0
         t_a, y_a, sign, at_v_zero = t, y_b, -sign, True
     else:
         raise NoLandingError(
@@ -391,7 +394,7 @@ def _land_linear(alpha, beta, w0, zeta, dw0=None):
     if dw0 is not None:
         dz = dw0 * tp1                                # z depends linearly on w0
         dx, dy = dz.real, dz.imag
-    return Landing(T, z.real, w.real, w.imag, apex_t, za.real, apex_y, dx, dy)
+    return Landing(T, z.real, w.real, w.imag, apex_t, za.real, apex_y, dx, dy, dips)
 
 
 # --------------------------------------------------------------------------
@@ -418,14 +421,24 @@ def _rhs_quadratic(eps_d, eps_l, with_sens):
 
 
 def _quadratic_time_bound(model, zeta):
-    return 60.0 + 6.0 * abs(zeta) * (1.0 + math.sqrt(model.eps_d)) + 40.0 * model.eps_l
+    """A time by which any flight that will land has landed (drag > 0).
+
+    With lift the flight ends in a steady glide that sinks at
+    q_t eps_d / |eps| with q_t = |eps|^(-1/2), |eps| = sqrt(eps_d^2 + eps_l^2).
+    """
+    base = 60.0 + 6.0 * abs(zeta) * (1.0 + math.sqrt(model.eps_d))
+    if model.eps_l == 0.0 or model.eps_d == 0.0:
+        return base
+    e = math.hypot(model.eps_d, model.eps_l)
+    sink = model.eps_d / e ** 1.5
+    return base + 20.0 * (1.0 + abs(zeta)) / sink
 
 
 class _QuadraticSolution:
     """A quadratic-law flight to landing, possibly in two integration stages."""
 
-    def __init__(self, stages, T, s_land, apex):
-        self.stages, self.T, self.s_land, self.apex = stages, T, s_land, apex
+    def __init__(self, stages, T, s_land, apex, dips):
+        self.stages, self.T, self.s_land, self.apex, self.dips = stages, T, s_land, apex, dips
 
     def __call__(self, t):
         """States (rows x, y, u, v, ...) at the times ``t`` from the dense output."""
@@ -446,6 +459,11 @@ def _integrate_quadratic(model, w0, zeta, dw0=None, dense=False):
     if with_sens:
         s0 += [0.0, 0.0, dw0.real, dw0.imag]
     rhs = _rhs_quadratic(model.eps_d, model.eps_l, with_sens)
+    if (w0.imag == 0.0 and model.eps_d == 0.0
+            and model.eps_l * abs(w0) * w0.real == 1.0):
+        raise NoLandingError(
+            "lift exactly balances gravity at this launch: the projectile flies level "
+            f"forever and never comes down to zeta = {zeta:.6g}")
 
     def land(t, s):
         return s[1] - zeta
@@ -454,14 +472,16 @@ def _integrate_quadratic(model, w0, zeta, dw0=None, dense=False):
     def apex(t, s):
         return s[3]
     apex.direction = -1.0
-    if (w0.imag == 0.0 and model.eps_d == 0.0
-            and model.eps_l * abs(w0) * w0.real == 1.0):
-        raise NoLandingError(
-            "lift exactly balances gravity at this launch: the projectile flies level "
-            f"forever and never comes down to zeta = {zeta:.6g}")
+
+    def bottom(t, s):
+        return s[3]
+    bottom.direction = 1.0
+    # without drag the speed and height are periodic in time (lift does no
+    # work): the first lowest point decides whether the flight ever lands
+    bottom.terminal = model.eps_d == 0.0
     t_end = _quadratic_time_bound(model, zeta)
     stages, apexes = [], []
-    t0 = 0.0
+    t0, y0 = 0.0, 0.0
     if w0.imag > 0.0:
         # Rise to the first apex without a landing event: y only grows before
         # it, and a landing event at the launch point (y = zeta = 0 at t = 0)
@@ -477,54 +497,56 @@ def _integrate_quadratic(model, w0, zeta, dw0=None, dense=False):
         if s_apex[1] < zeta and model.eps_l == 0.0:
             raise _no_landing(zeta, float(s_apex[1]))   # without lift, one apex only
         stages.append(st)
-        t0, s0 = float(st.t_events[0][0]), s_apex
+        t0, y0, s0 = float(st.t_events[0][0]), float(s_apex[1]), s_apex
         apex.terminal = False
-    def bottom(t, s):
-        return s[3]
-    bottom.direction = 1.0
     st = solve_ivp(rhs, (t0, t_end), s0, method="DOP853", rtol=RTOL, atol=ATOL,
                    events=(land, apex, bottom), dense_output=True)
     _check_status(st)
     stages.append(st)
-    T, s_land = _first_landing(st, t0, zeta)
+    T, s_land, dips = _first_landing(st, t0, y0, zeta)
     apexes += [(float(t), float(s[0]), float(s[1]))
                for t, s in zip(st.t_events[1], st.y_events[1]) if t <= T]
     best = max(apexes, key=lambda a: a[2], default=(0.0, 0.0, 0.0))
     if best[2] < 0.0:
         best = (0.0, 0.0, 0.0)
     if s_land is None:
-        raise _no_landing(zeta, best[2], f" within the time limit t = {t_end:.4g}")
-    return _QuadraticSolution(stages, T, s_land, best)
+        why = (": its loops repeat without reaching it" if model.eps_d == 0.0
+               else f" within the time limit t = {t_end:.4g}")
+        raise _no_landing(zeta, best[2], why)
+    return _QuadraticSolution(stages, T, s_land, best, dips)
 
 
-def _first_landing(st, t0, zeta):
-    """First descent to zeta: the landing event, or a lowest point at or below
-    zeta that the step-wise event detection passed over (a shallow dip inside
-    one step), or a lowest point that just touches zeta."""
+def _first_landing(st, t0, y0, zeta):
+    """First descent to zeta, as (T, state, dips), or (inf, None, dips).
+
+    The landing event, unless a lowest point before it touches zeta, or lies
+    below zeta after a top above it (a shallow dip inside one step that the
+    step-wise event detection passed over).
+    """
     T = float(st.t_events[0][0]) if len(st.t_events[0]) else math.inf
     s_land = st.y_events[0][0] if len(st.t_events[0]) else None
     tol = 1e-9 * (1.0 + abs(zeta))
-    turns = sorted([(float(t), 1) for t in st.t_events[1]] + [(float(t), -1) for t in st.t_events[2]])
-    t_top = t0
-    for (t, kind), sb in zip(turns, _states_at(st, turns)):
+    turns = sorted([(float(t), 1, sv) for t, sv in zip(st.t_events[1], st.y_events[1])]
+                   + [(float(t), -1, sv) for t, sv in zip(st.t_events[2], st.y_events[2])],
+                   key=lambda e: e[0])
+    t_top, y_top = t0, y0
+    dips = 0
+    for t, kind, sv in turns:
         if t >= T:
             break
         if kind == 1:
-            t_top = t
+            t_top, y_top = t, float(sv[1])
             continue
-        if t > t0 and sb[1] <= zeta + tol:
-            if sb[1] >= zeta - tol:
-                return t, sb                       # touches zeta at its lowest point
+        if t <= t0:
+            continue
+        if sv[1] <= zeta + tol and y_top >= zeta:
+            if sv[1] >= zeta - tol:
+                return t, sv, dips                  # touches zeta at its lowest point
             g = lambda tt: float(st.sol(tt)[1]) - zeta
             tl = brentq(g, t_top, t, xtol=1e-300, rtol=_RTOL_ROOT)
-            return tl, st.sol(tl)
-    return T, s_land
-
-
-def _states_at(st, turns):
-    by_time = {float(t): s for t, s in zip(st.t_events[1], st.y_events[1])}
-    by_time.update({float(t): s for t, s in zip(st.t_events[2], st.y_events[2])})
-    return [by_time[t] for t, _ in turns]
+            return tl, st.sol(tl), dips
+        dips += 1
+    return T, s_land, dips
 
 
 def _check_status(st):
@@ -538,7 +560,8 @@ def _land_quadratic(model, w0, zeta, dw0=None):
     dx = dy = math.nan
     if dw0 is not None:
         dx, dy = float(s[4]), float(s[5])
-    return Landing(T, float(s[0]), float(s[2]), float(s[3]), best[0], best[1], best[2], dx, dy)
+    return Landing(T, float(s[0]), float(s[2]), float(s[3]), best[0], best[1], best[2],
+                   dx, dy, sol.dips)
 
 
 # --------------------------------------------------------------------------

@@ -395,6 +395,15 @@ def Lin(a, b):
 
 VAC = ("vacuum", 0.0, 0.0)
 
+NOTES = [
+    "QuadraticAero(eps_d=0, eps_l=0.63) with zeta = -0.7 was dropped as an optimum case: "
+    "without drag the flight is a periodic phugoid whose troughs all have the same depth, "
+    "and for theta below theta_c ~ 0.20823 rad they stay above y = -0.7 (no landing). "
+    "The range decreases monotonically on (theta_c, pi/2) and tends to ~3.907 (the first "
+    "trough) as theta -> theta_c+, where the landing is a tangency: the supremum is not "
+    "attained and there is no stationary optimum. The flight at theta = 0.3 is kept.",
+]
+
 OPTIMUM_CASES = [
     # (model, zeta, gamma)
     (Q(0.05), 0.0, 0.0), (Q(0.37), 0.0, 0.0), (Q(1.7), 0.0, 0.0), (Q(4.0), 0.0, 0.0),
@@ -559,11 +568,12 @@ def validations():
             g, z = mpf(gamma), mpf(-0.3)
             checks[f"eq19_gamma{gamma:g}_residual"] = mp.nstr(
                 abs(2 * g * c ** 3 + (g * g + 2 - 2 * z) * c ** 2 + 2 * z - 1), 3)
-        # 4. A second, unrelated integrator: mpmath.odefun (its own Taylor method)
-        for model, theta, zeta in ((Q(0.37), 0.9, 0.0), (Q(0.4, 0.25), 0.3, -0.15)):
+        # 4. A second, unrelated integrator: mpmath.odefun (its own Taylor method), 42 digits
+        for model, theta, zeta in ((Q(0.37), 0.9, 0.0), (Q(0.4, 0.25), 0.3, -0.15),
+                                   (Q(1.2, 0.5), 1.3, 0.0), (Q(4.0), 0.9, 0.0)):
             _, p1, p2 = model
             p1, p2 = mpf(p1), mpf(p2)
-            with mp.workdps(30):
+            with mp.workdps(42):
                 def F(t, s):
                     u, v = s[2], s[3]
                     q = mp.sqrt(u * u + v * v)
@@ -628,6 +638,7 @@ def main():
                      "'error' is an absolute error estimate (conservative: the spread between "
                      "runs A/C and the reported run B)."),
         validation=checks,
+        notes=NOTES,
         timing_seconds=round(time.time() - t0, 1),
         run_info=info,
         entries=entries,

@@ -1,0 +1,647 @@
+"""Perturbation series of the linearized model (Eq. 9), derived with sympy.
+
+The paper's Eqs. 11-13 give the flight time T, the range L and the optimum
+angle theta_opt of the linearized model to second order in the drag
+parameter alpha, with the lift beta = r alpha and landing height zeta = 0.
+This module derives them (nothing is typed in) to any order up to
+:data:`MAX_ORDER`, for any landing height zeta < 1/2, numeric or symbolic.
+
+Derivation
+----------
+1. Exact solution of Eq. 9 (:func:`exact_solution`).  With w = u + i v,
+   kappa = alpha - i beta, Eq. 9 reads dw/dt = -kappa w - i, so
+   ``w(t) = w0 e^{-kappa t} - i (1 - e^{-kappa t})/kappa`` and
+   ``z = x + i y = w0 (1 - e^{-kappa t})/kappa - i (t/kappa - (1 - e^{-kappa t})/kappa**2)``,
+   w0 = cos(theta) + i sin(theta).  Hence ``z = w0 t E1(kappa t) - i t**2 E2(kappa t)``
+   with ``E1(s) = (1 - e^{-s})/s`` and ``E2(s) = (s - 1 + e^{-s})/s**2``; their
+   Taylor series (by sympy) and kappa = alpha (1 - i r) give x(t), y(t) as
+   power series in alpha.
+2. Flight time: y(T) = zeta with T = T0 + alpha T1 + alpha**2 T2 + ...,
+   T0 = v + sqrt(v**2 - 2 zeta), solved order by order (each order is linear
+   in the new T_k, with factor y0'(T0) = -sqrt(v**2 - 2 zeta)).
+3. Range: L = x(T) expanded in alpha.
+4. Optimum: theta = theta0 + eps, theta0 from Eq. 10 (pi/4 for zeta = 0);
+   L(theta0 + eps) is expanded in eps and dL/d(eps) = 0 is solved order by
+   order for eps = alpha theta1 + alpha**2 theta2 + ...  The expansion uses
+   exact arithmetic in p = sqrt(1 - 2 zeta), q = sqrt(2 - 2 zeta)
+   (cos(theta0) = p/q, sin(theta0) = 1/q), so no symbolic simplification is
+   ever needed.
+
+Symbols (see :data:`SYMBOLS`): ``alpha``, ``r`` (= beta/alpha), ``u`` = u_i =
+cos(theta), ``v`` = v_i = sin(theta), ``theta``, ``beta`` and ``zeta``.
+All quantities are dimensionless as in the paper's Eq. 4 (speeds in units of
+the launch speed, lengths in q_i**2/g, times in q_i/g).
+
+Derivations are cached (:func:`functools.lru_cache` on (order, zeta)); the
+numeric evaluators :func:`optimum_angle`, :func:`flight_time` and
+:func:`flight_range` use cached :func:`sympy.lambdify` functions.
+"""
+import functools
+import math
+import numbers
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import sympy as sp
+from sympy.polys.domains import QQ
+from sympy.polys.rings import ring
+
+from ._validate import check_angle, check_int, check_real
+from .errors import NoLandingError, ParameterError
+from .models import MAX_COEFFICIENT
+
+__all__ = ["MAX_ORDER", "SYMBOLS", "Symbols", "Series", "LinearizedSolution",
+           "exact_solution", "series", "optimum_angle", "flight_time", "flight_range"]
+
+#: Highest perturbation order offered.
+MAX_ORDER = 8
+
+
+class Symbols(NamedTuple):
+    """The sympy symbols of a :class:`Series`."""
+
+    alpha: sp.Symbol   #: linearized drag parameter (Eq. 8)
+    beta: sp.Symbol    #: linearized lift parameter, beta = r alpha
+    r: sp.Symbol       #: lift-to-drag ratio beta/alpha
+    t: sp.Symbol       #: time
+    u: sp.Symbol       #: u_i = cos(theta)
+    v: sp.Symbol       #: v_i = sin(theta)
+    theta: sp.Symbol   #: launch angle
+    zeta: sp.Symbol    #: landing height (only used when zeta is symbolic)
+
+
+#: Default symbols; ``SYMBOLS.zeta`` is ``sympy.Symbol('zeta')``.
+SYMBOLS = Symbols(
+    alpha=sp.Symbol("alpha", nonnegative=True),
+    beta=sp.Symbol("beta", nonnegative=True),
+    r=sp.Symbol("r", nonnegative=True),
+    t=sp.Symbol("t", nonnegative=True),
+    u=sp.Symbol("u", positive=True),
+    v=sp.Symbol("v", positive=True),
+    theta=sp.Symbol("theta", positive=True),
+    zeta=sp.Symbol("zeta"),
+)
+
+
+# ---------------------------------------------------------------- exact solution
+class LinearizedSolution(NamedTuple):
+    """Exact solution of Eq. 9 in complex form (see :func:`exact_solution`)."""
+
+    z: sp.Expr       #: position x + i y
+    w: sp.Expr       #: velocity u + i v
+    kappa: sp.Expr   #: alpha - i beta
+
+
+def exact_solution():
+    """Exact solution of the linearized equations of motion, Eq. 9.
+
+    With w = u + i v and kappa = alpha - i beta, Eq. 9 is dw/dt = -kappa w - i,
+    w(0) = w0 = cos(theta) + i sin(theta), z(0) = 0, whose solution is
+
+    ``w(t) = w0 exp(-kappa t) - i (1 - exp(-kappa t))/kappa``,
+    ``z(t) = w0 (1 - exp(-kappa t))/kappa - i (t/kappa - (1 - exp(-kappa t))/kappa**2)``.
+
+    Returns
+    -------
+    LinearizedSolution
+        ``z``, ``w`` and ``kappa`` as sympy expressions in ``SYMBOLS.alpha``,
+        ``SYMBOLS.beta``, ``SYMBOLS.t`` and ``SYMBOLS.theta``.
+
+    Examples
+    --------
+    >>> sol = exact_solution()
+    >>> a, b, t = SYMBOLS.alpha, SYMBOLS.beta, SYMBOLS.t
+    >>> sp.simplify(sp.diff(sol.w, t) + sol.kappa * sol.w + sp.I)
+    0
+    """
+    s = SYMBOLS
+    kappa = s.alpha - sp.I * s.beta
+    w0 = sp.cos(s.theta) + sp.I * sp.sin(s.theta)
+    decay = sp.exp(-kappa * s.t)
+    w = w0 * decay - sp.I * (1 - decay) / kappa
+    z = w0 * (1 - decay) / kappa - sp.I * (s.t / kappa - (1 - decay) / kappa ** 2)
+    return LinearizedSolution(z=z, w=w, kappa=kappa)
+
+
+def _auxiliary_series(order):
+    """Taylor coefficients of E1(s) = (1 - e^-s)/s and E2(s) = (s - 1 + e^-s)/s**2.
+
+    z(t) = w0 t E1(kappa t) - i t**2 E2(kappa t) is the exact solution rewritten
+    (:func:`exact_solution`); these series carry all its alpha dependence.
+    """
+    s = sp.Symbol("s")
+    coefficients = []
+    for function in ((1 - sp.exp(-s)) / s, (s - 1 + sp.exp(-s)) / s ** 2):
+        taylor = sp.series(function, s, 0, order + 1).removeO()
+        coefficients.append([sp.Rational(taylor.coeff(s, n)) for n in range(order + 1)])
+    return coefficients
+
+
+# ------------------------------------------------ trajectory: x, y, T and L
+# Polynomials in t, u, v, D = sqrt(v**2 - 2 zeta), D_inv = 1/D and r over QQ.
+_D, _D_INV = sp.Symbol("D", positive=True), sp.Symbol("D_inv", positive=True)
+_TRAJ_RING, _t, _u, _v, _d, _d_inv, _r = ring(
+    [SYMBOLS.t, SYMBOLS.u, SYMBOLS.v, _D, _D_INV, SYMBOLS.r], QQ)
+
+
+def _cancel_pairs(poly, base_index, inverse_index):
+    """Cancel the factors X * X_inv in every monomial (X = D, or v when zeta = 0)."""
+    terms = {}
+    for monom, coeff in poly.terms():
+        m = list(monom)
+        common = min(m[base_index], m[inverse_index])
+        m[base_index] -= common
+        m[inverse_index] -= common
+        key = tuple(m)
+        terms[key] = terms.get(key, 0) + coeff
+    return _TRAJ_RING.from_dict({k: c for k, c in terms.items() if c})
+
+
+@functools.lru_cache(maxsize=None)
+def _position_series(order):
+    """x_n(t), y_n(t): coefficients of alpha**n in x(t), y(t) (beta = r alpha)."""
+    e1, e2 = _auxiliary_series(order)
+    xs, ys = [], []
+    k_re, k_im = _TRAJ_RING.one, _TRAJ_RING.zero          # k**n, k = 1 - i r
+    for n in range(order + 1):
+        # z_n = k**n t**(n+1) (w0 e1_n - i t e2_n),  w0 = u + i v
+        a_re, a_im = e1[n] * _u, e1[n] * _v - e2[n] * _t
+        t_power = _t ** (n + 1)
+        xs.append(t_power * (k_re * a_re - k_im * a_im))
+        ys.append(t_power * (k_re * a_im + k_im * a_re))
+        k_re, k_im = k_re + _r * k_im, k_im - _r * k_re
+    return xs, ys
+
+
+def _taylor_table(polys, at, order):
+    """table[n][m] = (d/dt)**m poly_n (at) / m!, for n + m <= order."""
+    table = []
+    for n, poly in enumerate(polys):
+        row, derivative = [], poly
+        for m in range(order + 1 - n):
+            row.append(derivative.compose(_t, at) * QQ(1, math.factorial(m)))
+            derivative = derivative.diff(_t)
+        table.append(row)
+    return table
+
+
+@functools.lru_cache(maxsize=None)
+def _trajectory_coefficients(order, level_landing):
+    """T_k and L_k (k = 0..order) as polynomials in u, v, D, D_inv, r.
+
+    ``level_landing`` (zeta = 0): D = v and D_inv stands for 1/v.
+    """
+    xs, ys = _position_series(order)
+    if level_landing:
+        descent, base_index = _v, 2
+    else:
+        descent, base_index = _d, 3
+    inverse_index = 4
+    t0 = _v + descent                               # vacuum flight time
+    y_table = _taylor_table(ys, t0, order)
+    x_table = _taylor_table(xs, t0, order)
+    # powers[m][j]: coefficient of alpha**j in (T - T0)**m
+    powers = [[_TRAJ_RING.zero] * (order + 1) for _ in range(order + 1)]
+    powers[0][0] = _TRAJ_RING.one
+    times = [t0] + [_TRAJ_RING.zero] * order
+    for k in range(1, order + 1):
+        for m in range(2, k + 1):
+            powers[m][k] = _cancel_pairs(
+                sum((times[i] * powers[m - 1][k - i] for i in range(1, k - m + 2)),
+                    _TRAJ_RING.zero), base_index, inverse_index)
+        # order k of y(T) = zeta; its only T_k term is y0'(T0) T_k = -descent T_k
+        rest = y_table[k][0] + sum(
+            (y_table[n][m] * powers[m][k - n]
+             for n in range(k) for m in range(1, k - n + 1) if (n, m) != (0, 1)),
+            _TRAJ_RING.zero)
+        times[k] = _cancel_pairs(rest * _d_inv, base_index, inverse_index)
+        powers[1][k] = times[k]
+    ranges = [x_table[0][0]]
+    for k in range(1, order + 1):
+        ranges.append(_cancel_pairs(x_table[k][0] + sum(
+            (x_table[n][m] * powers[m][k - n] for n in range(k) for m in range(1, k - n + 1)),
+            _TRAJ_RING.zero), base_index, inverse_index))
+    return tuple(times), tuple(ranges)
+
+
+# ------------------------------------------------------- the optimum angle
+# Near theta0 (Eq. 10) write p = sqrt(1 - 2 zeta), q = sqrt(2 - 2 zeta) = sqrt(1 + p**2):
+# cos(theta0) = p/q, sin(theta0) = 1/q, sqrt(sin(theta0)**2 - 2 zeta) = p**2/q.
+# With theta = theta0 + eps, q u = p cos(eps) - sin(eps), q v = cos(eps) + p sin(eps),
+# q D = p**2 sqrt(1 + ((q v)**2 - 1)/p**4): polynomials in eps over QQ[p, 1/p].
+# L_n is homogeneous of degree n + 2 in (u, v, D, 1/D -> -1), so L_n = q**-(n+2) times
+# the same polynomial of the scaled series, and theta_k = q**-k times a function of p.
+_P = sp.Symbol("p", positive=True)
+_EPS_RING, _eps, _er, _ep, _ep_inv, _eg = ring(
+    [sp.Symbol("eps"), SYMBOLS.r, _P, sp.Symbol("p_inv"), sp.Symbol("g")], QQ)
+_P_INDEX, _P_INV_INDEX, _G_INDEX = 2, 3, 4
+
+
+def _reduce(poly, max_eps=None):
+    """Cancel p * p_inv in every monomial and drop eps**j for j > max_eps."""
+    terms = {}
+    for monom, coeff in poly.terms():
+        if max_eps is not None and monom[0] > max_eps:
+            continue
+        m = list(monom)
+        common = min(m[_P_INDEX], m[_P_INV_INDEX])
+        m[_P_INDEX] -= common
+        m[_P_INV_INDEX] -= common
+        key = tuple(m)
+        terms[key] = terms.get(key, 0) + coeff
+    return _EPS_RING.from_dict({k: c for k, c in terms.items() if c})
+
+
+def _mul(a, b, max_eps=None):
+    return _reduce(a * b, max_eps)
+
+
+def _binomial_series(base, increment, exponent, max_eps):
+    """base * (1 + increment)**exponent to eps**max_eps; increment = O(eps)."""
+    result = term = _EPS_RING.one
+    for j in range(1, max_eps + 1):
+        term = _mul(term, increment, max_eps)
+        result = result + term * QQ.from_sympy(sp.binomial(exponent, j))
+    return _mul(base, result, max_eps)
+
+
+def _eps_coefficient(poly, j):
+    return _EPS_RING.from_dict({(0,) + m[1:]: c for m, c in poly.terms() if m[0] == j})
+
+
+def _scaled_launch_series(level_landing, top):
+    """q u, q v, q D, 1/(q D) at theta0 + eps, to eps**top."""
+    p, p_inv = (_EPS_RING.one, _EPS_RING.one) if level_landing else (_ep, _ep_inv)
+    cos_eps = sum((_eps ** j * QQ((-1) ** (j // 2), math.factorial(j))
+                   for j in range(0, top + 1, 2)), _EPS_RING.zero)
+    sin_eps = sum((_eps ** j * QQ((-1) ** (j // 2), math.factorial(j))
+                   for j in range(1, top + 1, 2)), _EPS_RING.zero)
+    u_series = p * cos_eps - sin_eps
+    v_series = cos_eps + p * sin_eps
+    if level_landing:                                # D = v, D_inv = 1/v
+        return u_series, v_series, v_series, _binomial_series(
+            _EPS_RING.one, v_series - 1, -1, top)
+    excess = (_mul(v_series, v_series, top) - 1) * p_inv ** 4
+    return (u_series, v_series,
+            _binomial_series(p ** 2, excess, sp.Rational(1, 2), top),
+            _binomial_series(p_inv ** 2, excess, sp.Rational(-1, 2), top))
+
+
+@functools.lru_cache(maxsize=None)
+def _scaled_optimum_coefficients(order, level_landing):
+    """q**k theta_k (k = 1..order) as polynomials in r, p, p_inv and g = 1/curvature.
+
+    Returns the coefficients and the curvature (a polynomial in p, p_inv).
+    """
+    _, ranges = _trajectory_coefficients(order, level_landing)
+    top = order + 1                                  # highest power of eps needed
+    series_by_name = dict(zip("uvDd", _scaled_launch_series(level_landing, top)))
+    power_cache = {}
+
+    def power(name, n):
+        if (name, n) not in power_cache:
+            power_cache[(name, n)] = _EPS_RING.one if n == 0 else _mul(
+                power(name, n - 1), series_by_name[name], top)
+        return power_cache[(name, n)]
+
+    # l[n][j]: coefficient of eps**j in q**(n+2) L_n(theta0 + eps)
+    l_coeffs = []
+    for n, poly in enumerate(ranges):
+        max_eps = top - n
+        grouped = {}
+        for (_, a, b, c, e, j), coeff in poly.terms():
+            if a + b + c - e != n + 2:
+                raise ArithmeticError(f"L_{n} is not homogeneous: derivation error")
+            grouped[(a, b, c, e)] = grouped.get((a, b, c, e), _EPS_RING.zero) + coeff * _er ** j
+        total = _EPS_RING.zero
+        for exponents, r_poly in grouped.items():
+            product = r_poly
+            for name, exponent in zip("uvDd", exponents):
+                if exponent:
+                    product = _mul(product, _reduce(power(name, exponent), max_eps), max_eps)
+            total += product
+        l_coeffs.append([_eps_coefficient(total, j) for j in range(max_eps + 1)])
+    if l_coeffs[0][1]:
+        raise ArithmeticError("theta0 is not stationary for L0: derivation error")
+    # g[n][m]: coefficient of delta**m in d(q**(n+2) L_n)/d(eps) at eps = delta
+    g = [[l_coeffs[n][m + 1] * (m + 1) for m in range(top - n)] for n in range(order + 1)]
+    curvature = g[0][1]
+    # order k of sum_n (alpha/q)**n sum_m g[n][m] delta**m = 0, delta = sum (alpha/q)**k theta~_k
+    thetas = [_EPS_RING.zero] * (order + 1)
+    powers = [[_EPS_RING.zero] * (order + 1) for _ in range(order + 1)]
+    powers[0][0] = _EPS_RING.one
+    for k in range(1, order + 1):
+        for m in range(2, k + 1):
+            powers[m][k] = _reduce(sum(
+                (thetas[i] * powers[m - 1][k - i] for i in range(1, k - m + 2)), _EPS_RING.zero))
+        rest = sum((g[n][m] * powers[m][k - n]
+                    for n in range(k + 1) for m in range(k - n + 1)
+                    if (n, m) != (0, 1) and (m > 0 or n == k)), _EPS_RING.zero)
+        thetas[k] = _mul(-rest, _eg)
+        powers[1][k] = thetas[k]
+    return tuple(thetas[1:]), curvature
+
+
+def _optimum_coefficients(order, zeta):
+    """theta_k (k = 1..order) as {power of r: sympy coefficient}, for any zeta."""
+    level_landing = zeta == 0
+    scaled, curvature = _scaled_optimum_coefficients(order, level_landing)
+    p, p_inv, g = _P, 1 / _P, sp.Symbol("g")
+    curvature_expr = curvature.as_expr(sp.Symbol("eps"), SYMBOLS.r, p, p_inv, g)
+    p_value = sp.sqrt(1 - 2 * zeta)
+    q_value = sp.sqrt(2 - 2 * zeta)
+    result = []
+    for k, theta_k in enumerate(scaled, start=1):
+        by_r = {}
+        for (_, j, a, b, c), coeff in theta_k.terms():
+            by_r[j] = by_r.get(j, 0) + sp.Rational(coeff.numerator, coeff.denominator) * (
+                p ** a * p_inv ** b / curvature_expr ** c)
+        result.append({j: _in_zeta(expr, p_value, zeta) / q_value ** k
+                       for j, expr in sorted(by_r.items()) if expr != 0})
+    return tuple(result)
+
+
+def _in_zeta(expr, p_value, zeta):
+    """A rational function of p at p = sqrt(1 - 2 zeta), as A(zeta) + p B(zeta)."""
+    numer, denom = sp.fraction(sp.cancel(sp.together(expr)))
+    numer, denom = sp.expand(numer * denom.subs(_P, -_P)), sp.expand(denom * denom.subs(_P, -_P))
+    p_squared = 1 - 2 * zeta
+    parts = []
+    for parity in (0, 1):
+        even = sp.Poly(numer, _P)
+        part = sum((c * p_squared ** (m // 2) for (m,), c in even.terms() if m % 2 == parity),
+                   sp.Integer(0))
+        parts.append(part)
+    denom_value = sum((c * p_squared ** (m // 2) for (m,), c in sp.Poly(denom, _P).terms()),
+                      sp.Integer(0))
+    if isinstance(zeta, sp.Symbol):
+        return sp.factor(parts[0] / denom_value) + p_value * sp.factor(parts[1] / denom_value)
+    return parts[0] / denom_value + p_value * parts[1] / denom_value
+
+
+# ------------------------------------------------------------------ public API
+@dataclass(frozen=True)
+class Series:
+    """Perturbation series of the linearized model in alpha (beta = r alpha).
+
+    Attributes
+    ----------
+    order : int
+        Highest power of alpha kept.
+    zeta : sympy.Expr
+        Landing height: a Rational or a Symbol.
+    T, L : sympy.Expr
+        Flight time and range, sum of alpha**k T_k (resp. L_k), in the
+        symbols alpha, r, u (= u_i = cos theta), v (= v_i = sin theta) and,
+        for symbolic zeta, zeta -- the variables of the paper's Eqs. 11-12.
+        Use :meth:`in_theta` for u = cos(theta), v = sin(theta), and
+        :meth:`in_beta` for r = beta/alpha.
+    theta_opt : sympy.Expr
+        Optimum angle theta0 + sum alpha**k theta_k, in alpha, r (and zeta);
+        compare Eq. 13.
+    T_coefficients, L_coefficients : tuple of sympy.Expr
+        T_0..T_order and L_0..L_order (in u, v, r and possibly zeta).
+    theta_coefficients : tuple of sympy.Expr
+        theta_0..theta_order (theta_0 from Eq. 10; the others polynomials in r).
+    symbols : Symbols
+        The symbols used (``symbols.zeta`` is the given one when symbolic).
+    """
+
+    order: int
+    zeta: sp.Expr
+    T: sp.Expr
+    L: sp.Expr
+    theta_opt: sp.Expr
+    T_coefficients: tuple
+    L_coefficients: tuple
+    theta_coefficients: tuple
+    symbols: Symbols
+
+    def in_theta(self, expr):
+        """``expr`` with u = cos(theta), v = sin(theta)."""
+        s = self.symbols
+        return expr.subs({s.u: sp.cos(s.theta), s.v: sp.sin(s.theta)})
+
+    def in_beta(self, expr):
+        """``expr`` with r = beta/alpha, expanded (a polynomial in alpha, beta)."""
+        s = self.symbols
+        return sp.expand(expr.subs(s.r, s.beta / s.alpha))
+
+    def coefficient(self, quantity, alpha_power, r_power):
+        """Coefficient of alpha**alpha_power r**r_power in T, L or theta_opt.
+
+        Examples
+        --------
+        >>> series(2).coefficient("theta_opt", 2, 2)
+        -1/8
+        """
+        table = {"T": self.T_coefficients, "L": self.L_coefficients,
+                 "theta_opt": self.theta_coefficients}[quantity]
+        return sp.expand(table[alpha_power]).coeff(self.symbols.r, r_power)
+
+
+def _normalize_zeta(zeta):
+    """A rational sympy number below 1/2, or a Symbol; floats by their shortest repr."""
+    if isinstance(zeta, sp.Symbol):
+        return zeta
+    if isinstance(zeta, sp.Float):
+        zeta = float(zeta)
+    if isinstance(zeta, sp.Rational):
+        value = zeta
+    elif isinstance(zeta, numbers.Rational) and not isinstance(zeta, bool):
+        value = sp.Rational(zeta.numerator, zeta.denominator)         # int, Fraction
+    elif isinstance(zeta, float):
+        check_real("zeta", zeta, -math.inf, 0.5, high_open=True)
+        value = sp.Rational(repr(zeta))
+    else:
+        raise ParameterError(
+            f"zeta must be a real number, a sympy Rational or a sympy Symbol, got {zeta!r}")
+    if not value < sp.Rational(1, 2):
+        raise ParameterError(f"zeta must be in [-inf, 0.5), got {value}")
+    return value
+
+
+def series(order=2, zeta=0):
+    """Derive the perturbation series of T, L and theta_opt (Eqs. 11-13).
+
+    Parameters
+    ----------
+    order : int
+        Highest power of alpha, in [0, 8].
+    zeta : float, sympy.Rational or sympy.Symbol
+        Landing height (< 1/2).  A float is read by its shortest decimal repr
+        (-0.3 means -3/10).  With a Symbol the coefficients are functions of it.
+
+    Returns
+    -------
+    Series
+        Cached: the same (order, zeta) returns the same object.
+
+    Examples
+    --------
+    >>> s = series(2)
+    >>> s.theta_coefficients[1]
+    -sqrt(2)*r/4 - sqrt(2)/6
+    """
+    order = check_int("order", order, 0, MAX_ORDER)
+    return _series(order, _normalize_zeta(zeta))
+
+
+@functools.lru_cache(maxsize=None)
+def _series(order, zeta):
+    s = SYMBOLS._replace(zeta=zeta) if isinstance(zeta, sp.Symbol) else SYMBOLS
+    level_landing = zeta == 0
+    times, ranges = _trajectory_coefficients(order, level_landing)
+    descent = s.v if level_landing else sp.sqrt(s.v ** 2 - 2 * zeta)
+    gens = (s.t, s.u, s.v, descent, 1 / descent, s.r)
+    T_coeffs = tuple(poly.as_expr(*gens) for poly in times)
+    L_coeffs = tuple(poly.as_expr(*gens) for poly in ranges)
+    theta0 = sp.atan(1 / sp.sqrt(1 - 2 * zeta))                      # Eq. 10
+    theta_dicts = _optimum_coefficients(order, zeta) if order else ()
+    theta_coeffs = (theta0,) + tuple(
+        sp.Add(*(c * s.r ** j for j, c in sorted(d.items()))) for d in theta_dicts)
+    return Series(
+        order=order, zeta=zeta,
+        T=sp.Add(*(s.alpha ** k * c for k, c in enumerate(T_coeffs))),
+        L=sp.Add(*(s.alpha ** k * c for k, c in enumerate(L_coeffs))),
+        theta_opt=sp.Add(*(s.alpha ** k * c for k, c in enumerate(theta_coeffs))),
+        T_coefficients=T_coeffs, L_coefficients=L_coeffs,
+        theta_coefficients=theta_coeffs, symbols=s)
+
+
+# --------------------------------------------------------- numeric evaluators
+def _alpha_beta(alpha, r, beta):
+    alpha = check_real("alpha", alpha, 0.0, MAX_COEFFICIENT)
+    r = check_real("r", r, 0.0, math.inf)
+    if beta is None:
+        beta = r * alpha
+        if beta > MAX_COEFFICIENT:
+            raise ParameterError(
+                f"beta = r*alpha must be in [0, {MAX_COEFFICIENT:g}], got r={r:.6g},"
+                f" alpha={alpha:.6g} (beta={beta:.6g})")
+        return alpha, beta
+    if r != 0.0:
+        raise ParameterError(f"give either r or beta, not both: got r={r:.6g} and beta={beta!r}")
+    return alpha, check_real("beta", beta, 0.0, MAX_COEFFICIENT)
+
+
+def _in_alpha_beta(coefficients, s):
+    """sum alpha**k c_k(r) rewritten with alpha**k r**j = alpha**(k-j) beta**j."""
+    terms = []
+    for k, c in enumerate(coefficients):
+        for j in range(k + 1):
+            terms.append(sp.expand(c).coeff(s.r, j) * s.alpha ** (k - j) * s.beta ** j)
+    return sp.Add(*terms)
+
+
+@functools.lru_cache(maxsize=None)
+def _numeric_function(quantity, order, symbolic_zeta):
+    """Cached lambdify of theta_opt(alpha, beta, zeta) or T, L(alpha, beta, theta, zeta)."""
+    zeta = SYMBOLS.zeta if symbolic_zeta else sp.Integer(0)
+    ser = _series(order, zeta)
+    s = ser.symbols
+    if quantity == "theta_opt":
+        expr, args = _in_alpha_beta(ser.theta_coefficients, s), (s.alpha, s.beta, s.zeta)
+    else:
+        table = ser.T_coefficients if quantity == "T" else ser.L_coefficients
+        expr = ser.in_theta(_in_alpha_beta(table, s))
+        args = (s.alpha, s.beta, s.theta, s.zeta)
+    return sp.lambdify(args, expr, modules="math")
+
+
+def _check_order_zeta(order, zeta):
+    order = check_int("order", order, 0, MAX_ORDER)
+    zeta = check_real("zeta", zeta, -math.inf, 0.5, high_open=True)
+    return order, zeta
+
+
+def optimum_angle(alpha, r=0.0, order=2, zeta=0.0, *, beta=None):
+    """Optimum launch angle of the linearized model from the derived series.
+
+    Evaluates theta_opt = theta0 + sum_k alpha**k theta_k(r) of :func:`series`
+    (order 2, zeta = 0 is the paper's Eq. 13) through a cached lambdified
+    function, so repeated calls take microseconds.  For zeta != 0 one series
+    with symbolic zeta serves every landing height.
+
+    Parameters
+    ----------
+    alpha : float
+        Linearized drag parameter (Eq. 8), in [0, 1000].
+    r : float
+        Lift-to-drag ratio beta/alpha, >= 0.
+    order : int
+        Perturbation order, in [0, 8].
+    zeta : float
+        Landing height, < 1/2.
+    beta : float, optional
+        Lift parameter in [0, 1000], instead of ``r`` (allows alpha = 0).
+
+    Returns
+    -------
+    float
+        The angle in radians (a truncated series: meaningful for small alpha, beta).
+
+    Examples
+    --------
+    >>> round(optimum_angle(0.1, 1.0), 12) == round(
+    ...     math.pi/4 - 0.1*(2**0.5/6 + 2**0.5/4) + 0.01*(1/9 + 1/6 - 1/8), 12)
+    True
+    """
+    alpha, beta = _alpha_beta(alpha, r, beta)
+    order, zeta = _check_order_zeta(order, zeta)
+    function = _numeric_function("theta_opt", order, zeta != 0.0)
+    return float(function(alpha, beta, zeta))
+
+
+def _trajectory_value(quantity, alpha, r, theta, order, zeta, beta):
+    alpha, beta = _alpha_beta(alpha, r, beta)
+    theta = check_angle("theta", theta)
+    order, zeta = _check_order_zeta(order, zeta)
+    apex = math.sin(theta) ** 2 / 2.0
+    if apex < zeta or (order > 0 and zeta > 0.0 and apex == zeta):
+        raise NoLandingError(
+            f"zeta must be < apex height {apex:.6g} for theta = {theta:.6g} rad, got {zeta:.6g}")
+    function = _numeric_function(quantity, order, zeta != 0.0)
+    return float(function(alpha, beta, theta, zeta))
+
+
+def flight_time(alpha, r, theta, order=2, zeta=0.0, *, beta=None):
+    """Flight time T of the linearized model from the derived series (Eq. 11).
+
+    Parameters
+    ----------
+    alpha, r : float
+        Drag parameter in [0, 1000] and lift-to-drag ratio >= 0.
+    theta : float
+        Launch angle in radians, in [0, pi/2].
+    order : int
+        Perturbation order, in [0, 8].
+    zeta : float
+        Landing height, < 1/2 and below the vacuum apex sin(theta)**2/2.
+    beta : float, optional
+        Lift parameter, instead of ``r``.
+
+    Returns
+    -------
+    float
+        T in units of q_i/g.
+
+    Examples
+    --------
+    >>> flight_time(0.0, 0.0, math.pi / 2)
+    2.0
+    """
+    return _trajectory_value("T", alpha, r, theta, order, zeta, beta)
+
+
+def flight_range(alpha, r, theta, order=2, zeta=0.0, *, beta=None):
+    """Range L of the linearized model from the derived series (Eq. 12).
+
+    Same parameters as :func:`flight_time`; returns L in units of q_i**2/g.
+
+    Examples
+    --------
+    >>> round(flight_range(0.0, 0.0, math.pi / 4), 15)
+    1.0
+    """
+    return _trajectory_value("L", alpha, r, theta, order, zeta, beta)
