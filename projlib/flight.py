@@ -29,6 +29,8 @@ from .models import LinearAero, QuadraticAero, Vacuum
 ZETA_MIN = -1000.0
 #: Largest number of turning points followed before a looping flight is given up.
 MAX_TURNS = 2000
+#: Largest number of loops (lowest points) of a quadratic-law flight followed.
+MAX_LOOPS = 30
 #: Tolerances of the quadratic-law integration.
 RTOL, ATOL = 1e-12, 1e-14
 
@@ -38,6 +40,10 @@ _RTOL_ROOT = 4 * np.finfo(float).eps
 
 class ZetaAboveApexError(NoLandingError, ParameterError):
     """The landing height is above the highest point of the flight."""
+
+
+class TooManyLoopsError(NoLandingError):
+    """The flight loops more often than the library follows (MAX_LOOPS)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -299,12 +305,13 @@ class _LinearLanding:
     def __init__(self, fl, zeta):
         self.fl, self.zeta = fl, zeta
         k, c0k = fl.kappa, fl.c0k
-        # y = v_inf t + Im c - Im(c e^{-kappa t}); near vacuum these are huge and
-        # unused (such a flight falls at once)
-        self.envelope = fl.alpha > 0.0 and not fl.near_vacuum
+        # y = v_inf t + Im c - Im(c e^{-kappa t}), v = v_inf + Im(c0 e^{-kappa t})
+        k2 = abs(k) ** 2
+        self.envelope = fl.alpha > 0.0 and k2 > 0.0
         if self.envelope:
-            self.v_inf = -fl.alpha / abs(k) ** 2
+            self.v_inf = -fl.alpha / k2
             self.c = c0k / (k * k)
+            self.r0 = abs(c0k) / abs(k)
         self.period = 2.0 * math.pi / fl.beta if fl.alpha == 0.0 else math.inf
         self.tol = 1e-14 * (1.0 + abs(zeta))       # a touch this close counts as landing
         self.turns = _Turns(fl)
@@ -320,8 +327,11 @@ class _LinearLanding:
             return t > 1.000001 * self.period
         if not self.envelope:
             return False
+        decay = math.exp(-a * t)
+        if self.r0 * decay < -self.v_inf:          # v < 0 for ever: y only falls
+            return self.fl.y(t) < self.zeta
         # upper envelope of y, decreasing in t
-        return self.v_inf * t + self.c.imag + abs(self.c) * math.exp(-a * t) < self.zeta
+        return self.v_inf * t + self.c.imag + abs(self.c) * decay < self.zeta
 
     def segment(self, t_a, y_a, sign, at_v_zero, h=0.5):
         """Follow y from t_a (rising if sign > 0) to its next turn or to landing.
@@ -332,15 +342,23 @@ class _LinearLanding:
         descending_above = sign < 0.0 and y_a >= self.zeta
         # at a zero of v, v cannot vanish again before its next turning time
         v_quiet_until = next(self.turns.after(t_a), math.inf) if at_v_zero else t_a
-        prev = t_a
+        prev, v_prev = t_a, None
         for t in _probes(self.turns.after(t_a), t_a, h):
             self.probes_used += 1
             if self.probes_used > 50 * MAX_TURNS:
                 break
-            if t > v_quiet_until or not at_v_zero:
+            vt = None
+            if t >= v_quiet_until or not at_v_zero:
                 vt = fl.v(t)
                 if sign * vt <= 0.0:
-                    t_b = t if vt == 0.0 else _root(fl.v, prev, t)
+                    if v_prev is None:
+                        v_prev = fl.v(prev)
+                    if vt == 0.0:
+                        t_b = t
+                    elif sign * v_prev <= 0.0:      # v only grazes zero near prev
+                        t_b = prev
+                    else:
+                        t_b = _root(fl.v, prev, t)
                     if descending_above:
                         g_b = self.g(t_b)
                         if g_b <= self.tol:
@@ -352,7 +370,7 @@ class _LinearLanding:
                     return "land", (t if gt == 0.0 else _root(self.g, prev, t))
             elif self._never_again(t):
                 return "never", None
-            prev = t
+            prev, v_prev = t, vt
         return "never", None
 
 
@@ -385,7 +403,7 @@ def _land_linear(alpha, beta, w0, zeta, dw0=None):
         dips += sign < 0.0
         t_a, y_a, sign, at_v_zero = t, y_b, -sign, True
     else:
-        raise NoLandingError(
+        raise TooManyLoopsError(
             f"the flight turns more than {MAX_TURNS} times without coming down to "
             f"zeta = {zeta:.6g}")
     z, w, tp1 = fl.state(T)
@@ -478,7 +496,7 @@ def _integrate_quadratic(model, w0, zeta, dw0=None, dense=False):
     bottom.direction = 1.0
     # without drag the speed and height are periodic in time (lift does no
     # work): the first lowest point decides whether the flight ever lands
-    bottom.terminal = model.eps_d == 0.0
+    bottom.terminal = 1 if model.eps_d == 0.0 else MAX_LOOPS
     t_end = _quadratic_time_bound(model, zeta)
     stages, apexes = [], []
     t0, y0 = 0.0, 0.0
@@ -510,6 +528,10 @@ def _integrate_quadratic(model, w0, zeta, dw0=None, dense=False):
     if best[2] < 0.0:
         best = (0.0, 0.0, 0.0)
     if s_land is None:
+        if model.eps_d > 0.0 and st.status == 1 and len(st.t_events[2]) >= MAX_LOOPS:
+            raise TooManyLoopsError(
+                f"the flight loops more than {MAX_LOOPS} times without coming down to "
+                f"zeta = {zeta:.6g}")
         why = (": its loops repeat without reaching it" if model.eps_d == 0.0
                else f" within the time limit t = {t_end:.4g}")
         raise _no_landing(zeta, best[2], why)

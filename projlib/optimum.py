@@ -27,7 +27,8 @@ HALF_PI = 0.5 * math.pi
 #: Number of angles probed for the global maximum when lift can make the range
 #: multimodal or discontinuous.
 SCAN_POINTS = 24
-#: Lift parameter from which the range is scanned for several maxima.
+#: Lift parameter from which the range is scanned for several maxima
+#: (below it the range is smooth and single-peaked).
 SCAN_LIFT = 0.2
 _XTOL = 1e-15
 
@@ -80,6 +81,7 @@ class _Problem:
     def __init__(self, model, zeta, gamma):
         self.model, self.zeta, self.gamma = model, zeta, gamma
         self.evaluations = 0
+        self.loop_limited = False      # some flight looped past flight.MAX_LOOPS
         self._cache = {}
 
     def velocity(self, p):
@@ -96,6 +98,9 @@ class _Problem:
         w0, dw0 = self.velocity(p)
         try:
             res = _fl.land(self.model, w0, self.zeta, dw0)
+        except _fl.TooManyLoopsError:
+            self.loop_limited = True
+            res = None
         except NoLandingError:
             res = None
         self._cache[p] = res
@@ -146,10 +151,12 @@ def _feasible_low(prob):
     optimum lies well inside, since dL/dp -> +inf where the apex just reaches
     zeta, and the bracketing below treats unreachable angles as 'go up'.
     """
-    if prob.landing(HALF_PI) is None:
+    if prob.zeta <= 0.0:
+        return 0.0
+    if prob.landing(HALF_PI) is None and not prob.loop_limited:
         raise _fl.ZetaAboveApexError(
             f"zeta must be below the highest reachable apex of this model, got {prob.zeta:.6g}")
-    if prob.zeta <= 0.0 or prob.landing(0.0) is not None:
+    if prob.landing(0.0) is not None:
         return 0.0
     lo, hi = 0.0, HALF_PI            # lo infeasible, hi feasible
     while hi - lo > 1e-6:
@@ -194,23 +201,89 @@ def _bracket_from_guess(prob, p0, lo, hi):
         a, step = b, 2.0 * step
 
 
-def _candidates_by_scan(prob, lo, hi):
-    """Brackets and boundary points from a coarse scan of the slope."""
-    n = SCAN_POINTS
+def _bisect_change(prob, a, b, same, tol=1e-13):
+    """Shrink [a, b] around the point where ``same(landing)`` changes.
+
+    ``same`` is True for landings like the one at a.  Returns the last angle
+    like a and the first unlike it, tol * (1 + |a|) apart.
+    """
+    while b - a > tol * (1.0 + abs(a)):
+        mid = 0.5 * (a + b)
+        if same(prob.landing(mid)):
+            a = mid
+        else:
+            b = mid
+    return a, b
+
+
+#: Edges and jumps are first located to this many radians, and only the ones
+#: that could hold the maximum are refined to 1e-13.
+_COARSE = 1e-6
+
+
+def _global_candidates(prob, lo, hi):
+    """Candidate optima over [lo, hi] for a range that may be discontinuous.
+
+    With lift a flight can loop; the range is then smooth only piecewise: it
+    jumps where a dip of the flight path touches zeta (the landing moves to
+    another dip; ``Landing.dips`` changes) and ends where flights stop coming
+    down to zeta at all.  A scan of SCAN_POINTS angles finds the pieces; each
+    piece contributes its stationary maxima (roots of dL/dp) and its ends.
+    Returns (angle, method, refine) triples; ``refine`` re-locates an edge
+    precisely, or is None.
+    """
+    n = SCAN_POINTS if _lift(prob.model) < 0.7 else 2 * SCAN_POINTS
     ps = [lo + (hi - lo) * k / (n - 1) for k in range(n)]
-    if ps[0] == 0.0:
-        ps[0] = 0.0
     lands = [prob.landing(p) for p in ps]
-    brackets, points = [], []
-    for (pa, la), (pb, lb) in zip(zip(ps, lands), zip(ps[1:], lands[1:])):
-        if la is None or lb is None:
+    cands = [(p, "boundary", None) for p, r in ((lo, lands[0]), (hi, lands[-1])) if r is not None]
+    if lo == 0.0 and lands[0] is None and _boundary_value(prob, 0.0) is not None:
+        cands.append((0.0, "boundary", None))
+
+    def edge(pa, pb, same, keep_left, method):
+        x, y = _bisect_change(prob, pa, pb, same, _COARSE)
+
+        def refine():
+            xx, yy = _bisect_change(prob, x, y, same)
+            return xx if keep_left else yy
+        return (x if keep_left else y), method, refine
+
+    for (pa, ra), (pb, rb) in zip(zip(ps, lands), zip(ps[1:], lands[1:])):
+        if ra is None and rb is None:
             continue
-        if prob.slope(pa) > 0.0 >= prob.slope(pb):
-            brackets.append((pa, pb))
-    for p, res in zip(ps, lands):
-        if res is not None:
-            points.append(p)                 # keeps jumps and boundaries in play
-    return brackets, points
+        if (ra is None) != (rb is None):
+            # flights stop landing in between: the edge flight touches zeta
+            first = ra is not None
+            cands.append(edge(pa, pb, lambda r, f=first: (r is not None) == f, first,
+                              "edge: the flight just touches zeta"))
+        elif ra.dips != rb.dips:
+            same = lambda r, d=ra.dips: r is not None and r.dips == d
+            jump = "edge of a jump: the landing moves to another dip"
+            cands.append(edge(pa, pb, same, True, jump))
+            cands.append(edge(pa, pb, same, False, jump))
+        elif prob.slope(pa) > 0.0 >= prob.slope(pb):
+            cands.append(_stationary_or_jump(prob, pa, pb) + (None,))
+    return cands
+
+
+def _best_candidate(prob, cands):
+    """The candidate of longest range, refining close contenders first."""
+    def value(p):
+        res = _boundary_value(prob, p)
+        return -math.inf if res is None else res.x
+    scored = [(value(p), p, m, r) for p, m, r in cands]
+    scored = [c for c in scored if c[0] > -math.inf]
+    if not scored:
+        return None
+    top = max(c[0] for c in scored)
+    margin = 1e-3 * (1.0 + abs(top))
+    final = []
+    for v, p, m, refine in scored:
+        if refine is not None and v >= top - margin:
+            p = refine()
+            v = value(p)
+        final.append((v, p, m))
+    v, p, m = max(final, key=lambda c: c[0])
+    return p, m
 
 
 def _boundary_value(prob, p):
@@ -273,18 +346,14 @@ def optimum_angle(model, zeta=0.0, gamma=0.0):
     lo = _feasible_low(prob)
     hi = HALF_PI
     if _lift(model) >= SCAN_LIFT:
-        brackets, points = _candidates_by_scan(prob, lo, hi)
-        best = None
-        for a, b in brackets:
-            cand = _stationary_or_jump(prob, a, b)
-            best = _better(prob, best, cand)
-        for p in (lo, hi) + tuple(points):
-            best = _better(prob, best, (p, None))
+        best = _best_candidate(prob, _global_candidates(prob, lo, hi))
+        if best is None and prob.loop_limited:
+            return _result(prob, lo, "boundary")          # raises the loop-limit error
         if best is None:
             raise NoLandingError(f"no launch angle comes back down to zeta = {zeta:.6g}")
         p, method = best
-        if method is None:
-            method = _classify_point(prob, p, lo, hi)
+        if method == "boundary":
+            method = _classify_point(prob, p, lo, hi, "boundary")
         return _result(prob, p, method)
     p0 = min(max(_initial_guess(model, zeta, gamma), lo + 1e-3 * (hi - lo)), hi)
     a, b = _bracket_from_guess(prob, p0, lo, hi)
@@ -294,22 +363,13 @@ def optimum_angle(model, zeta=0.0, gamma=0.0):
 
 
 def _stationary_or_jump(prob, a, b):
+    """Root of the slope in [a, b]; a "jump" if the range is discontinuous there."""
     p = _solve_stationary(prob, a, b)
     res = prob.landing(p)
     scale = abs(res.dx) + abs(res.u * res.dy / res.v) if res.v else math.inf
     if abs(res.slope) <= 1e-6 * (1.0 + scale):
         return p, "stationary point"
     return p, "jump"
-
-
-def _better(prob, best, cand):
-    p, _ = cand
-    res = _boundary_value(prob, p)
-    if res is None:
-        return best
-    if best is None or res.x > _boundary_value(prob, best[0]).x:
-        return cand
-    return best
 
 
 def _classify_point(prob, p, lo, hi, interior="scan point"):
@@ -323,17 +383,18 @@ def _classify_point(prob, p, lo, hi, interior="scan point"):
 
 
 def _result(prob, p, method):
+    if prob.loop_limited:
+        raise ConvergenceError(
+            "some launch angles give flights that loop more than "
+            f"{_fl.MAX_LOOPS} times before landing; the optimum cannot be certified "
+            "(weak drag with strong lift)")
     res = _boundary_value(prob, p)
     if res is None:
         raise NoLandingError(f"the optimum flight does not land at zeta = {prob.zeta:.6g}")
-    if method == "jump":
+    if method in ("jump", "scan point"):
         raise ConvergenceError(
-            f"the range jumps at {math.degrees(p):.6g} deg (the landing moves to another "
-            "dip of a looping flight); its supremum there is not attained by any flight")
-    if method == "scan point":
-        raise ConvergenceError(
-            f"the largest range found is at {math.degrees(p):.6g} deg, not at a stationary "
-            "point or boundary; the range is not smooth there")
+            f"the range is not smooth near {math.degrees(p):.6g} deg and no stationary "
+            "point, edge or boundary explains its maximum there")
     w0, _ = prob.velocity(p)
     theta = math.atan2(w0.imag, w0.real)
     return Optimum(theta=theta, theta_deg=math.degrees(theta), range=float(res.x),

@@ -23,9 +23,9 @@ Derivation
 4. Optimum: theta = theta0 + eps, theta0 from Eq. 10 (pi/4 for zeta = 0);
    L(theta0 + eps) is expanded in eps and dL/d(eps) = 0 is solved order by
    order for eps = alpha theta1 + alpha**2 theta2 + ...  The expansion uses
-   exact arithmetic in p = sqrt(1 - 2 zeta), q = sqrt(2 - 2 zeta)
-   (cos(theta0) = p/q, sin(theta0) = 1/q), so no symbolic simplification is
-   ever needed.
+   exact polynomial arithmetic in p = sqrt(1 - 2 zeta), q = sqrt(2 - 2 zeta)
+   (cos(theta0) = p/q, sin(theta0) = 1/q), so no general-purpose symbolic
+   simplification is needed (only the final coefficients are factored).
 
 Symbols (see :data:`SYMBOLS`): ``alpha``, ``r`` (= beta/alpha), ``u`` = u_i =
 cos(theta), ``v`` = v_i = sin(theta), ``theta``, ``beta`` and ``zeta``.
@@ -48,7 +48,7 @@ from sympy.polys.rings import ring
 
 from ._validate import check_angle, check_int, check_real
 from .errors import NoLandingError, ParameterError
-from .models import MAX_COEFFICIENT
+from .formulas import _alpha_beta
 
 __all__ = ["MAX_ORDER", "SYMBOLS", "Symbols", "Series", "LinearizedSolution",
            "exact_solution", "series", "optimum_angle", "flight_time", "flight_range"]
@@ -227,82 +227,67 @@ def _trajectory_coefficients(order, level_landing):
 # ------------------------------------------------------- the optimum angle
 # Near theta0 (Eq. 10) write p = sqrt(1 - 2 zeta), q = sqrt(2 - 2 zeta) = sqrt(1 + p**2):
 # cos(theta0) = p/q, sin(theta0) = 1/q, sqrt(sin(theta0)**2 - 2 zeta) = p**2/q.
-# With theta = theta0 + eps, q u = p cos(eps) - sin(eps), q v = cos(eps) + p sin(eps),
-# q D = p**2 sqrt(1 + ((q v)**2 - 1)/p**4): polynomials in eps over QQ[p, 1/p].
-# L_n is homogeneous of degree n + 2 in (u, v, D, 1/D -> -1), so L_n = q**-(n+2) times
-# the same polynomial of the scaled series, and theta_k = q**-k times a function of p.
+# With theta = theta0 + eps, C = cos(eps), S = sin(eps):
+#   q u = p C - S,  q v = C + p S,  q D = p**2 (1 + X)**(1/2),  X = ((q v)**2 - 1)/p**4,
+# power series in eps with coefficients in QQ(p).  L_n is homogeneous of degree
+# n + 2 in (u, v, D, 1/D -> -1), so q**(n+2) L_n is the same polynomial of these
+# series, and the expansion parameter becomes alpha/q.  A series is a list of the
+# coefficients of eps**0, eps**1, ..., each a polynomial in r over QQ(p) (QQ at zeta = 0,
+# where p = 1).
 _P = sp.Symbol("p", positive=True)
-_EPS_RING, _eps, _er, _ep, _ep_inv, _eg = ring(
-    [sp.Symbol("eps"), SYMBOLS.r, _P, sp.Symbol("p_inv"), sp.Symbol("g")], QQ)
-_P_INDEX, _P_INV_INDEX, _G_INDEX = 2, 3, 4
 
 
-def _reduce(poly, max_eps=None):
-    """Cancel p * p_inv in every monomial and drop eps**j for j > max_eps."""
-    terms = {}
-    for monom, coeff in poly.terms():
-        if max_eps is not None and monom[0] > max_eps:
-            continue
-        m = list(monom)
-        common = min(m[_P_INDEX], m[_P_INV_INDEX])
-        m[_P_INDEX] -= common
-        m[_P_INV_INDEX] -= common
-        key = tuple(m)
-        terms[key] = terms.get(key, 0) + coeff
-    return _EPS_RING.from_dict({k: c for k, c in terms.items() if c})
+@functools.lru_cache(maxsize=None)
+def _coefficient_ring(level_landing):
+    """(ring of polynomials in r, the element p, the field of p)."""
+    field = QQ if level_landing else QQ.frac_field(_P)
+    coeff_ring, r_gen = ring([SYMBOLS.r], field)
+    p = field.one if level_landing else field.from_sympy(_P)
+    return coeff_ring, r_gen, p, field
 
 
-def _mul(a, b, max_eps=None):
-    return _reduce(a * b, max_eps)
+def _series_mul(a, b, top, coeff_ring):
+    """Product of two series, truncated after eps**top."""
+    def term(k):
+        low, high = max(0, k - len(b) + 1), min(k, len(a) - 1)
+        return sum((a[i] * b[k - i] for i in range(low, high + 1)), coeff_ring.zero)
+    return [term(k) for k in range(min(top, len(a) + len(b) - 2) + 1)]
 
 
-def _binomial_series(base, increment, exponent, max_eps):
-    """base * (1 + increment)**exponent to eps**max_eps; increment = O(eps)."""
-    result = term = _EPS_RING.one
-    for j in range(1, max_eps + 1):
-        term = _mul(term, increment, max_eps)
-        result = result + term * QQ.from_sympy(sp.binomial(exponent, j))
-    return _mul(base, result, max_eps)
-
-
-def _eps_coefficient(poly, j):
-    return _EPS_RING.from_dict({(0,) + m[1:]: c for m, c in poly.terms() if m[0] == j})
-
-
-def _scaled_launch_series(level_landing, top):
-    """q u, q v, q D, 1/(q D) at theta0 + eps, to eps**top."""
-    p, p_inv = (_EPS_RING.one, _EPS_RING.one) if level_landing else (_ep, _ep_inv)
-    cos_eps = sum((_eps ** j * QQ((-1) ** (j // 2), math.factorial(j))
-                   for j in range(0, top + 1, 2)), _EPS_RING.zero)
-    sin_eps = sum((_eps ** j * QQ((-1) ** (j // 2), math.factorial(j))
-                   for j in range(1, top + 1, 2)), _EPS_RING.zero)
-    u_series = p * cos_eps - sin_eps
-    v_series = cos_eps + p * sin_eps
-    if level_landing:                                # D = v, D_inv = 1/v
-        return u_series, v_series, v_series, _binomial_series(
-            _EPS_RING.one, v_series - 1, -1, top)
-    excess = (_mul(v_series, v_series, top) - 1) * p_inv ** 4
-    return (u_series, v_series,
-            _binomial_series(p ** 2, excess, sp.Rational(1, 2), top),
-            _binomial_series(p_inv ** 2, excess, sp.Rational(-1, 2), top))
+def _series_power(h, exponent, top, coeff_ring):
+    """h**exponent for h[0] = 1 and a rational exponent (J.C.P. Miller's recurrence)."""
+    exponent = QQ.from_sympy(sp.Rational(exponent))
+    g = [coeff_ring.one]
+    for k in range(1, top + 1):
+        g.append(sum((((exponent + 1) * j - k) * h[j] * g[k - j]
+                      for j in range(1, min(k, len(h) - 1) + 1)), coeff_ring.zero) * QQ(1, k))
+    return g
 
 
 @functools.lru_cache(maxsize=None)
 def _scaled_optimum_coefficients(order, level_landing):
-    """q**k theta_k (k = 1..order) as polynomials in r, p, p_inv and g = 1/curvature.
-
-    Returns the coefficients and the curvature (a polynomial in p, p_inv).
-    """
+    """q**k theta_k (k = 1..order) as polynomials in r over QQ(p) (QQ at zeta = 0)."""
     _, ranges = _trajectory_coefficients(order, level_landing)
+    R, r_gen, p, field = _coefficient_ring(level_landing)
     top = order + 1                                  # highest power of eps needed
-    series_by_name = dict(zip("uvDd", _scaled_launch_series(level_landing, top)))
-    power_cache = {}
+    cos_eps = [R(QQ((-1) ** (k // 2), math.factorial(k))) if k % 2 == 0 else R.zero
+               for k in range(top + 1)]
+    sin_eps = [R(QQ((-1) ** (k // 2), math.factorial(k))) if k % 2 else R.zero
+               for k in range(top + 1)]
+    bases = {"u": [p * c - s for c, s in zip(cos_eps, sin_eps)],
+             "v": [c + p * s for c, s in zip(cos_eps, sin_eps)]}
+    v_squared = _series_mul(bases["v"], bases["v"], top, R)
+    one_plus_x = [R.one] + [term * p ** -4 for term in v_squared[1:]]
+    cache = {}
 
     def power(name, n):
-        if (name, n) not in power_cache:
-            power_cache[(name, n)] = _EPS_RING.one if n == 0 else _mul(
-                power(name, n - 1), series_by_name[name], top)
-        return power_cache[(name, n)]
+        if (name, n) not in cache:
+            if name == "x":                           # (q D / p**2)**n = (1 + X)**(n/2)
+                cache[(name, n)] = _series_power(one_plus_x, sp.Rational(n, 2), top, R)
+            else:
+                cache[(name, n)] = [R.one] if n == 0 else _series_mul(
+                    power(name, n - 1), bases[name], top, R)
+        return cache[(name, n)]
 
     # l[n][j]: coefficient of eps**j in q**(n+2) L_n(theta0 + eps)
     l_coeffs = []
@@ -312,71 +297,84 @@ def _scaled_optimum_coefficients(order, level_landing):
         for (_, a, b, c, e, j), coeff in poly.terms():
             if a + b + c - e != n + 2:
                 raise ArithmeticError(f"L_{n} is not homogeneous: derivation error")
-            grouped[(a, b, c, e)] = grouped.get((a, b, c, e), _EPS_RING.zero) + coeff * _er ** j
-        total = _EPS_RING.zero
-        for exponents, r_poly in grouped.items():
-            product = r_poly
-            for name, exponent in zip("uvDd", exponents):
-                if exponent:
-                    product = _mul(product, _reduce(power(name, exponent), max_eps), max_eps)
-            total += product
-        l_coeffs.append([_eps_coefficient(total, j) for j in range(max_eps + 1)])
+            if level_landing and (c or e):
+                raise ArithmeticError("D appears at zeta = 0: derivation error")
+            key = (a, b, c - e)                   # D**c D_inv**e = p**(2(c-e)) (1+X)**((c-e)/2)
+            grouped[key] = grouped.get(key, R.zero) + r_gen ** j * (
+                field.convert(coeff) * p ** (2 * (c - e)))
+        total = [R.zero] * (max_eps + 1)
+        for (a, b, half), weight in grouped.items():
+            product = _series_mul(power("u", a), power("v", b), max_eps, R)
+            if half:
+                product = _series_mul(product, power("x", half), max_eps, R)
+            for k, value in enumerate(product):
+                total[k] += weight * value
+        l_coeffs.append(total)
     if l_coeffs[0][1]:
         raise ArithmeticError("theta0 is not stationary for L0: derivation error")
     # g[n][m]: coefficient of delta**m in d(q**(n+2) L_n)/d(eps) at eps = delta
     g = [[l_coeffs[n][m + 1] * (m + 1) for m in range(top - n)] for n in range(order + 1)]
-    curvature = g[0][1]
-    # order k of sum_n (alpha/q)**n sum_m g[n][m] delta**m = 0, delta = sum (alpha/q)**k theta~_k
-    thetas = [_EPS_RING.zero] * (order + 1)
-    powers = [[_EPS_RING.zero] * (order + 1) for _ in range(order + 1)]
-    powers[0][0] = _EPS_RING.one
+    inverse_curvature = field.revert(g[0][1].LC)
+    thetas = [R.zero] * (order + 1)
+    powers = [[R.zero] * (order + 1) for _ in range(order + 1)]   # [delta**m]_k
+    powers[0][0] = R.one
     for k in range(1, order + 1):
         for m in range(2, k + 1):
-            powers[m][k] = _reduce(sum(
-                (thetas[i] * powers[m - 1][k - i] for i in range(1, k - m + 2)), _EPS_RING.zero))
+            powers[m][k] = sum((thetas[i] * powers[m - 1][k - i] for i in range(1, k - m + 2)),
+                               R.zero)
+        # order k of sum_n (alpha/q)**n sum_m g[n][m] delta**m = 0; theta_k enters via g[0][1]
         rest = sum((g[n][m] * powers[m][k - n]
                     for n in range(k + 1) for m in range(k - n + 1)
-                    if (n, m) != (0, 1) and (m > 0 or n == k)), _EPS_RING.zero)
-        thetas[k] = _mul(-rest, _eg)
+                    if (n, m) != (0, 1) and (m > 0 or n == k)), R.zero)
+        thetas[k] = -rest * inverse_curvature
         powers[1][k] = thetas[k]
-    return tuple(thetas[1:]), curvature
+    return tuple(thetas[1:])
+
+
+def _parity_split(fraction, level_landing):
+    """N(p)/D(p) -> (even, odd, denominator): polynomials in p**2 with N/D = (even + p odd)/den."""
+    if level_landing:
+        return {0: fraction}, {}, 1
+    numer, denom = fraction.numer, fraction.denom
+    mirrored = denom.ring.from_dict({m: (-c if m[0] % 2 else c) for m, c in denom.terms()})
+    numer, denom = numer * mirrored, denom * mirrored          # even denominator
+    even = {m[0] // 2: c for m, c in numer.terms() if m[0] % 2 == 0}
+    odd = {m[0] // 2: c for m, c in numer.terms() if m[0] % 2 == 1}
+    return even, odd, {m[0] // 2: c for m, c in denom.terms()}
+
+
+def _in_zeta(powers_of_p_squared, zeta):
+    """sum c_i (1 - 2 zeta)**i."""
+    if not isinstance(powers_of_p_squared, dict):
+        return sp.Integer(powers_of_p_squared)
+    return sp.Add(*(sp.Rational(c.numerator, c.denominator) * (1 - 2 * zeta) ** i
+                    for i, c in powers_of_p_squared.items()))
 
 
 def _optimum_coefficients(order, zeta):
-    """theta_k (k = 1..order) as {power of r: sympy coefficient}, for any zeta."""
+    """theta_k (k = 1..order) as {power of r: sympy coefficient}, for any zeta.
+
+    theta_k = q**-k (A(zeta) + p B(zeta)), A, B rational in zeta,
+    p = sqrt(1 - 2 zeta), q = sqrt(2 - 2 zeta).
+    """
     level_landing = zeta == 0
-    scaled, curvature = _scaled_optimum_coefficients(order, level_landing)
-    p, p_inv, g = _P, 1 / _P, sp.Symbol("g")
-    curvature_expr = curvature.as_expr(sp.Symbol("eps"), SYMBOLS.r, p, p_inv, g)
-    p_value = sp.sqrt(1 - 2 * zeta)
-    q_value = sp.sqrt(2 - 2 * zeta)
+    symbolic = isinstance(zeta, sp.Symbol)
+    p_value, q_value = sp.sqrt(1 - 2 * zeta), sp.sqrt(2 - 2 * zeta)
     result = []
-    for k, theta_k in enumerate(scaled, start=1):
+    for k, theta_k in enumerate(_scaled_optimum_coefficients(order, level_landing), start=1):
+        q_odd, q_half = k % 2, -((k + 1) // 2)        # q**-k = q**q_odd (2 - 2 zeta)**q_half
         by_r = {}
-        for (_, j, a, b, c), coeff in theta_k.terms():
-            by_r[j] = by_r.get(j, 0) + sp.Rational(coeff.numerator, coeff.denominator) * (
-                p ** a * p_inv ** b / curvature_expr ** c)
-        result.append({j: _in_zeta(expr, p_value, zeta) / q_value ** k
-                       for j, expr in sorted(by_r.items()) if expr != 0})
+        for (j,), coeff in theta_k.terms():
+            even, odd, denom = _parity_split(coeff, level_landing)
+            scale = (2 - 2 * zeta) ** q_half / _in_zeta(denom, zeta)
+            parts = [_in_zeta(even, zeta) * scale, _in_zeta(odd, zeta) * scale]
+            if symbolic:
+                parts = [sp.factor(sp.cancel(part)) for part in parts]
+            value = (parts[0] + p_value * parts[1]) * q_value ** q_odd
+            if value != 0:
+                by_r[j] = value
+        result.append(by_r)
     return tuple(result)
-
-
-def _in_zeta(expr, p_value, zeta):
-    """A rational function of p at p = sqrt(1 - 2 zeta), as A(zeta) + p B(zeta)."""
-    numer, denom = sp.fraction(sp.cancel(sp.together(expr)))
-    numer, denom = sp.expand(numer * denom.subs(_P, -_P)), sp.expand(denom * denom.subs(_P, -_P))
-    p_squared = 1 - 2 * zeta
-    parts = []
-    for parity in (0, 1):
-        even = sp.Poly(numer, _P)
-        part = sum((c * p_squared ** (m // 2) for (m,), c in even.terms() if m % 2 == parity),
-                   sp.Integer(0))
-        parts.append(part)
-    denom_value = sum((c * p_squared ** (m // 2) for (m,), c in sp.Poly(denom, _P).terms()),
-                      sp.Integer(0))
-    if isinstance(zeta, sp.Symbol):
-        return sp.factor(parts[0] / denom_value) + p_value * sp.factor(parts[1] / denom_value)
-    return parts[0] / denom_value + p_value * parts[1] / denom_value
 
 
 # ------------------------------------------------------------------ public API
@@ -403,6 +401,9 @@ class Series:
         T_0..T_order and L_0..L_order (in u, v, r and possibly zeta).
     theta_coefficients : tuple of sympy.Expr
         theta_0..theta_order (theta_0 from Eq. 10; the others polynomials in r).
+    x, y : sympy.Expr
+        Position x(t), y(t) of the linearized model to the same order, in
+        alpha, r, t, u and v (step 1 of the derivation).
     symbols : Symbols
         The symbols used (``symbols.zeta`` is the given one when symbolic).
     """
@@ -415,6 +416,8 @@ class Series:
     T_coefficients: tuple
     L_coefficients: tuple
     theta_coefficients: tuple
+    x: sp.Expr
+    y: sp.Expr
     symbols: Symbols
 
     def in_theta(self, expr):
@@ -494,6 +497,7 @@ def _series(order, zeta):
     times, ranges = _trajectory_coefficients(order, level_landing)
     descent = s.v if level_landing else sp.sqrt(s.v ** 2 - 2 * zeta)
     gens = (s.t, s.u, s.v, descent, 1 / descent, s.r)
+    xs, ys = _position_series(order)
     T_coeffs = tuple(poly.as_expr(*gens) for poly in times)
     L_coeffs = tuple(poly.as_expr(*gens) for poly in ranges)
     theta0 = sp.atan(1 / sp.sqrt(1 - 2 * zeta))                      # Eq. 10
@@ -506,25 +510,13 @@ def _series(order, zeta):
         L=sp.Add(*(s.alpha ** k * c for k, c in enumerate(L_coeffs))),
         theta_opt=sp.Add(*(s.alpha ** k * c for k, c in enumerate(theta_coeffs))),
         T_coefficients=T_coeffs, L_coefficients=L_coeffs,
-        theta_coefficients=theta_coeffs, symbols=s)
+        theta_coefficients=theta_coeffs,
+        x=sp.Add(*(s.alpha ** n * poly.as_expr(*gens) for n, poly in enumerate(xs))),
+        y=sp.Add(*(s.alpha ** n * poly.as_expr(*gens) for n, poly in enumerate(ys))),
+        symbols=s)
 
 
 # --------------------------------------------------------- numeric evaluators
-def _alpha_beta(alpha, r, beta):
-    alpha = check_real("alpha", alpha, 0.0, MAX_COEFFICIENT)
-    r = check_real("r", r, 0.0, math.inf)
-    if beta is None:
-        beta = r * alpha
-        if beta > MAX_COEFFICIENT:
-            raise ParameterError(
-                f"beta = r*alpha must be in [0, {MAX_COEFFICIENT:g}], got r={r:.6g},"
-                f" alpha={alpha:.6g} (beta={beta:.6g})")
-        return alpha, beta
-    if r != 0.0:
-        raise ParameterError(f"give either r or beta, not both: got r={r:.6g} and beta={beta!r}")
-    return alpha, check_real("beta", beta, 0.0, MAX_COEFFICIENT)
-
-
 def _in_alpha_beta(coefficients, s):
     """sum alpha**k c_k(r) rewritten with alpha**k r**j = alpha**(k-j) beta**j."""
     terms = []

@@ -1,0 +1,921 @@
+"""Plots for the course: trajectories, range curves and the paper's Figures 1-5.
+
+Every number drawn here comes from projlib (flights, optima, closed forms);
+this module only arranges them on matplotlib Figures.  It uses
+:class:`matplotlib.figure.Figure` objects, never pyplot's global state, so it
+works headless (``MPLBACKEND=Agg``) and in notebooks alike.
+
+=====================  =====================================================
+function               draws
+=====================  =====================================================
+:func:`plot_trajectories`  flights at chosen angles, the optimum marked
+:func:`plot_range_curve`   range against angle; the loss 2 and 5 degrees off
+:func:`figure1`        drag: Eq. 13 (r = 0), Eq. 9 numerical, Eq. 14, Eq. 4
+:func:`figure2`        lift: Eq. 16, Eq. 13 (alpha = 0), quadratic lift
+:func:`figure3`        Eq. 13 for several r, Eq. 9 numerical at r = 0 and 1
+:func:`figure4`        the extended projection model (velocity triangle)
+:func:`figure5`        psi_opt and theta_opt against gamma (Eqs. 19-21)
+:func:`save_all`       all five as PNG and SVG, with alt text as metadata
+=====================  =====================================================
+
+Each figure carries a title saying what it shows and an alt text (a full
+sentence with the key numbers) in ``fig._projlib_alt`` (read it with
+:func:`alt_text`), in ``fig.get_label()``, and in the ``Description``
+metadata of the files :func:`save_figure` writes.  Colours follow the
+Okabe-Ito palette (safe for colour-blind readers) except in Figure 5, whose
+colours the paper fixes (blue, black, red, green: Okabe-Ito's blue,
+vermillion and bluish green stand in for the three hues, and line widths and
+markers tell the curves apart in greyscale too).
+
+Artists carry a ``gid`` naming what they show (``"eq13"``, ``"cohen"``,
+``"quadratic_numerical"``, ...), so tests and notebooks can find them.
+"""
+import io
+import math
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Arc, FancyArrowPatch, Rectangle
+
+from . import formulas, runup
+from .errors import NoLandingError, ProjlibError
+from .flight import flight_range, trajectory
+from .models import LinearAero, QuadraticAero, Vacuum
+from .optimum import optimum_angle
+
+__all__ = [
+    "OKABE_ITO", "PALETTE", "DEG", "T_OPT", "PSI_OPT", "FIG5_STYLES", "CourseFigure",
+    "plot_trajectories", "plot_range_curve", "range_curve", "angle_losses",
+    "draw_velocity_triangle",
+    "figure1", "figure2", "figure3", "figure4", "figure5", "FIGURES",
+    "alt_text", "save_figure", "save_all",
+]
+
+#: The Okabe-Ito palette (Okabe & Ito 2008), safe for the common colour-vision deficiencies.
+OKABE_ITO = {
+    "black": "#000000", "orange": "#E69F00", "sky_blue": "#56B4E9",
+    "bluish_green": "#009E73", "yellow": "#F0E442", "blue": "#0072B2",
+    "vermillion": "#D55E00", "reddish_purple": "#CC79A7",
+}
+#: Order in which curves take colours (yellow left out: too pale on white).
+PALETTE = tuple(OKABE_ITO[k] for k in (
+    "blue", "vermillion", "bluish_green", "orange", "reddish_purple", "sky_blue", "black"))
+
+LINEAR_COLOUR = OKABE_ITO["blue"]        # the linearized model (Eq. 9) in Figs. 1-2
+QUADRATIC_COLOUR = OKABE_ITO["vermillion"]   # the quadratic law (Eq. 4)
+
+#: Figure 5: zeta -> (the paper's colour name, colour drawn, line width, marker).
+FIG5_STYLES = {
+    0.25: ("blue", OKABE_ITO["blue"], 2.8, "s"),
+    0.0: ("black", OKABE_ITO["black"], 2.1, "o"),
+    -0.5: ("red", OKABE_ITO["vermillion"], 1.5, "^"),
+    -1.0: ("green", OKABE_ITO["bluish_green"], 1.0, "v"),
+}
+
+DEG = "°"
+#: theta_opt and psi_opt in plain text (Unicode subscripts): labels that change with the
+#: numbers avoid mathtext, whose parsing dominates the drawing time of the explorers.
+T_OPT = "θₒₚₜ"
+PSI_OPT = "ψₒₚₜ"
+THETA_OPT_LABEL = r"optimum projection angle $\theta_{\mathrm{opt}}$ (degrees)"
+_NOTE_STYLE = dict(fontsize=7.5, color="0.35", ha="left", va="bottom")
+
+
+class CourseFigure(Figure):
+    """A matplotlib Figure that also shows itself in a notebook without pyplot.
+
+    ``_repr_png_`` renders it (so a figure returned as a cell's value is
+    displayed even when no pyplot backend is active), and :attr:`alt` holds its
+    alt text.
+    """
+
+    def _repr_png_(self):
+        buf = io.BytesIO()
+        self.savefig(buf, format="png", dpi=100, bbox_inches="tight",
+                     metadata=_metadata(self, "png"))
+        return buf.getvalue()
+
+    @property
+    def alt(self):
+        return alt_text(self)
+
+
+def _new_figure(figsize, **kwargs):
+    return CourseFigure(figsize=figsize, **kwargs)
+
+
+def _finish(fig, title, alt, notes=()):
+    """Title the figure, store its alt text and the notes about failed points."""
+    fig._projlib_title = title
+    fig._projlib_alt = alt
+    fig._projlib_notes = tuple(notes)
+    fig.set_label(alt)
+    return fig
+
+
+def alt_text(fig):
+    """The alt text of a figure made here (a sentence saying what it shows)."""
+    return getattr(fig, "_projlib_alt", "") or fig.get_label()
+
+
+def _metadata(fig, fmt):
+    title = getattr(fig, "_projlib_title", "") or ""
+    alt = alt_text(fig)
+    if fmt == "png":
+        return {"Title": title, "Description": alt, "Software": "projlib (matplotlib)"}
+    if fmt == "svg":
+        return {"Title": title, "Description": alt}
+    if fmt == "pdf":
+        return {"Title": title, "Subject": alt}
+    return None
+
+
+def save_figure(fig, path, dpi=150):
+    """Save ``fig`` to ``path`` (format from the suffix) with its title and alt text
+    as metadata (PNG and SVG: ``Title`` and ``Description``).  Returns the Path."""
+    path = Path(path)
+    fmt = path.suffix.lstrip(".").lower()
+    fig.savefig(path, dpi=dpi, metadata=_metadata(fig, fmt))
+    return path
+
+
+def _deg(x):
+    return np.degrees(np.asarray(x, dtype=float))
+
+
+def _grid(step, top):
+    """0, step, 2 step, ..., top (rounded so that 0.1 * 3 prints as 0.3)."""
+    k = int(math.floor(top / step + 1e-9))
+    return tuple(round(i * step, 12) for i in range(k + 1))
+
+
+def _numerical_optima(make_model, values, zeta=0.0):
+    """theta_opt in degrees for each parameter value; failures kept, never hidden.
+
+    Returns (values that worked, their angles in degrees, [(value, message)]).
+    """
+    xs, ys, failures = [], [], []
+    for e in values:
+        try:
+            o = optimum_angle(make_model(e), zeta)
+        except ProjlibError as exc:
+            failures.append((e, f"{type(exc).__name__}: {exc}"))
+            continue
+        xs.append(e)
+        ys.append(o.theta_deg)
+    return np.array(xs), np.array(ys), failures
+
+
+def _failure_notes(what, symbol, failures):
+    if not failures:
+        return []
+    where = ", ".join(f"{e:g}" for e, _ in failures)
+    return [f"{what}: no optimum found at {symbol} = {where} ({failures[0][1][:60]}...)"]
+
+
+def _draw_notes(ax, notes, y0=0.02):
+    for k, text in enumerate(notes):
+        ax.text(0.02, y0 + 0.055 * k, text, transform=ax.transAxes, **_NOTE_STYLE)
+
+
+def _readonly(*arrays):
+    out = []
+    for a in arrays:
+        a = np.array(a, dtype=float)
+        a.setflags(write=False)
+        out.append(a)
+    return out
+
+
+# ---------------------------------------------------------------------------
+# range against angle
+def range_curve(model, thetas, zeta=0.0):
+    """Range at each launch angle (radians), NaN where the flight never comes down to zeta.
+
+    Uses the closed forms where they are exact (vacuum: L_0; lift alone with
+    zeta = 0: Eq. 15 with the continuous branch) and :func:`projlib.flight_range`
+    otherwise.  The NaNs mark angles with no landing; the plotting functions
+    shade them and say so.
+    """
+    thetas = np.asarray(thetas, dtype=float)
+    if isinstance(model, Vacuum) or (isinstance(model, LinearAero)
+                                     and model.alpha == 0.0 and model.beta == 0.0):
+        ok = np.sin(thetas) ** 2 >= 2.0 * zeta
+        out = np.full(thetas.shape, np.nan)
+        if ok.any():
+            out[ok] = formulas.vacuum_range(thetas[ok], zeta)
+        return out
+    if isinstance(model, LinearAero) and model.alpha == 0.0 and zeta == 0.0:
+        return formulas.lift_only_range(model.beta, thetas)
+    out = np.empty(thetas.shape)
+    for i, th in enumerate(thetas.flat):
+        try:
+            out.flat[i] = flight_range(model, float(th), zeta)
+        except NoLandingError:
+            out.flat[i] = np.nan
+    return out
+
+
+def angle_losses(model, zeta=0.0, offsets_deg=(-5.0, -2.0, 2.0, 5.0), opt=None):
+    """How much range a launch ``offsets_deg`` away from the optimum gives up.
+
+    Parameters
+    ----------
+    model : Vacuum, LinearAero or QuadraticAero
+    zeta : float
+        Landing height.
+    offsets_deg : sequence of float
+        Angles away from theta_opt, in degrees (negative: flatter).
+    opt : Optimum, optional
+        The optimum, if already computed.
+
+    Returns
+    -------
+    dict
+        ``{"theta_opt_deg", "range_opt", "losses"}`` where ``losses`` maps each
+        offset to ``(theta_deg, range, loss_percent)``, or to ``None`` when the
+        angle is outside [0, 90] degrees or the flight does not land.
+    """
+    opt = optimum_angle(model, zeta) if opt is None else opt
+    losses = {}
+    for d in offsets_deg:
+        th = opt.theta_deg + d
+        if not 0.0 <= th <= 90.0:
+            losses[d] = None
+            continue
+        try:
+            L = flight_range(model, math.radians(th), zeta)
+        except NoLandingError:
+            losses[d] = None
+            continue
+        losses[d] = (th, L, 100.0 * (1.0 - L / opt.range) if opt.range else math.nan)
+    return {"theta_opt_deg": opt.theta_deg, "range_opt": opt.range, "losses": losses}
+
+
+def _new_axes(ax, figsize=(6.4, 4.4)):
+    if ax is not None:
+        return ax
+    fig = _new_figure(figsize, layout="constrained")
+    return fig.add_subplot()
+
+
+def _shade_gaps(ax, x_deg, y, label="never comes down to the landing height"):
+    """Shade the angle intervals where y is NaN (no landing)."""
+    bad = np.isnan(y)
+    if not bad.any():
+        return
+    edges = np.flatnonzero(np.diff(np.r_[0, bad.astype(int), 0]))
+    step = (x_deg[1] - x_deg[0]) if len(x_deg) > 1 else 1.0
+    first = True
+    for a, b in zip(edges[::2], edges[1::2]):
+        lo, hi = x_deg[a] - 0.5 * step, x_deg[b - 1] + 0.5 * step
+        ax.axvspan(max(lo, x_deg[0]), min(hi, x_deg[-1]), color="0.88", zorder=0,
+                   label=label if first else None, gid="no_landing")
+        first = False
+
+
+def plot_range_curve(model, zeta=0.0, ax=None, *, n=181, offsets_deg=(2.0, 5.0)):
+    """Range against launch angle, with the optimum and the cost of missing it.
+
+    The maximum is flat: the points ``offsets_deg`` either side of theta_opt
+    are marked and their loss of range (per cent of the maximum) written next
+    to them.
+
+    Parameters
+    ----------
+    model : Vacuum, LinearAero or QuadraticAero
+    zeta : float
+        Landing height (units of q_i**2/g).
+    ax : matplotlib Axes, optional
+        Where to draw; a new figure is made if None.
+    n : int
+        Number of angles from 0 to 90 degrees.
+    offsets_deg : sequence of float
+        Distances from the optimum to mark (each on both sides).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+
+    Raises
+    ------
+    ProjlibError
+        If the model has no optimum at this zeta (e.g. strong lift with zeta < 0).
+    """
+    ax = _new_axes(ax)
+    th = np.linspace(0.0, math.pi / 2, n)
+    L = range_curve(model, th, zeta)
+    x = _deg(th)
+    _shade_gaps(ax, x, L)
+    ax.plot(x, L, "-", color=PALETTE[0], lw=1.8, label=r"range $L(\theta)$", gid="range")
+    opt = optimum_angle(model, zeta)
+    info = angle_losses(model, zeta, sorted({-d for d in offsets_deg} | set(offsets_deg)), opt)
+    ax.plot([opt.theta_deg], [opt.range], "*", ms=13, color=OKABE_ITO["black"],
+            label=f"optimum {T_OPT} = {opt.theta_deg:.2f}{DEG}, L = {opt.range:.4g}",
+            gid="optimum", zorder=5)
+    ax.axhline(opt.range, color="0.6", lw=0.8, ls=":", zorder=1)
+    markers = {}
+    for k, d in enumerate(sorted(set(abs(d) for d in offsets_deg))):
+        colour = PALETTE[(k + 1) % len(PALETTE)]
+        pts = [(v[0], v[1]) for s in (-d, d) if (v := info["losses"].get(s)) is not None]
+        if not pts:
+            continue
+        worst = max(info["losses"][s][2] for s in (-d, d) if info["losses"].get(s))
+        markers[d] = ax.plot([p[0] for p in pts], [p[1] for p in pts], "o", ms=6,
+                             mfc="none", mew=1.6, color=colour, ls="none",
+                             label=f"±{d:g}{DEG} off: lose up to {_pct(worst)} of L",
+                             gid=f"offset_{d:g}")[0]
+    ax.set_xlim(0, 90)
+    ax.set_xticks(range(0, 91, 15))
+    ax.set_xlabel(r"launch angle $\theta$ (degrees)")
+    ax.set_ylabel(r"range $L$ (units of $q_i^2/g$)")
+    ax.set_title(f"Range against angle, {_model_text(model)}, ζ = {zeta:g}",
+                 fontsize=10)
+    ax.legend(fontsize=8, loc="lower center")
+    ax.grid(alpha=0.3)
+    ax._projlib_losses = info
+    return ax
+
+
+def _pct(x):
+    """A loss in per cent, with two significant digits (0.012 %, 1.2 %, 12 %)."""
+    if not math.isfinite(x):
+        return "n/a"
+    return f"{x:.2g} %" if abs(x) < 10 else f"{x:.0f} %"
+
+
+def _model_text(model):
+    if isinstance(model, Vacuum):
+        return "vacuum"
+    if isinstance(model, LinearAero):
+        return f"linearized (α = {model.alpha:g}, β = {model.beta:g})"
+    return f"quadratic law (ε_D = {model.eps_d:g}, ε_L = {model.eps_l:g})"
+
+
+# ---------------------------------------------------------------------------
+# trajectories
+def plot_trajectories(model, thetas, zeta=0.0, ax=None, mark_optimum=True, *, n=201):
+    """Flights of ``model`` at the launch angles ``thetas`` (radians).
+
+    Each flight is drawn from launch to landing on y = zeta (a grey dotted
+    line); with ``mark_optimum`` the optimum flight is drawn too, thick,
+    black and dashed, its angle in the legend.  Angles whose flight never comes
+    down to zeta are listed in a note on the axes (not silently dropped).
+    Axes have equal scales, so the shapes are true.
+
+    Parameters
+    ----------
+    model : Vacuum, LinearAero or QuadraticAero
+    thetas : sequence of float
+        Launch angles in radians.
+    zeta : float
+        Landing height (units of q_i**2/g).
+    ax : matplotlib Axes, optional
+        Where to draw; a new figure is made if None.
+    mark_optimum : bool
+        Also draw the optimum flight (``projlib.optimum_angle``).
+    n : int
+        Samples per flight.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        With ``ax._projlib_flights``: a list of (theta, Trajectory or error message),
+        and ``ax._projlib_optimum``: the Optimum, or the error message when there is none.
+    """
+    ax = _new_axes(ax)
+    flights, notes = [], []
+    for k, th in enumerate(thetas):
+        th = float(th)
+        try:
+            tr = trajectory(model, th, zeta, n=n)
+        except ProjlibError as exc:
+            flights.append((th, str(exc)))
+            notes.append(f"θ = {math.degrees(th):.0f}{DEG}: never comes down to ζ = {zeta:g}")
+            continue
+        flights.append((th, tr))
+        ax.plot(tr.x, tr.y, "-", lw=1.6, color=PALETTE[k % len(PALETTE)],
+                label=f"θ = {math.degrees(th):.0f}{DEG}, L = {tr.range:.3f}",
+                gid=f"flight_{math.degrees(th):.4g}")
+    opt_info = None
+    if mark_optimum:
+        try:
+            opt = optimum_angle(model, zeta)
+            tr = trajectory(model, max(opt.theta, 0.0), zeta, n=n)
+            ax.plot(tr.x, tr.y, "--", lw=2.4, color=OKABE_ITO["black"],
+                    label=f"optimum {T_OPT} = {opt.theta_deg:.2f}{DEG}, L = {opt.range:.3f}",
+                    gid="optimum_flight", zorder=4)
+            ax.plot([opt.range], [zeta], "v", color=OKABE_ITO["black"], ms=7, gid="optimum_landing")
+            opt_info = opt
+        except ProjlibError as exc:
+            opt_info = str(exc)
+            notes.append("optimum: " + _short(str(exc)))
+    ax.axhline(zeta, color="0.5", lw=0.9, ls=":", zorder=0, gid="landing_height")
+    ax.plot([0], [0], "o", color="0.2", ms=4, zorder=5)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel(r"$x$ (units of $q_i^2/g$)")
+    ax.set_ylabel(r"$y$ (units of $q_i^2/g$)")
+    ax.grid(alpha=0.3)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7.5, loc="upper right", framealpha=0.85)
+    _draw_notes(ax, notes)
+    ax._projlib_flights = flights
+    ax._projlib_optimum = opt_info
+    return ax
+
+
+def _short(text, limit=70):
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+# ---------------------------------------------------------------------------
+# Figure 1: drag
+@lru_cache(maxsize=4)
+def _figure1_data(n, step, eps_max):
+    e = np.linspace(0.0, eps_max, n)
+    eq13 = _deg([formulas.perturbation_optimum_angle(a, 0.0) for a in e])
+    cohen = _deg([formulas.cohen_angle(a) for a in e])
+    pts = _grid(step, eps_max)
+    lx, ly, lfail = _numerical_optima(lambda a: LinearAero(alpha=a), pts)
+    qx, qy, qfail = _numerical_optima(lambda a: QuadraticAero(eps_d=a), pts)
+    return (*_readonly(e, eq13, cohen, lx, ly, qx, qy), tuple(lfail), tuple(qfail))
+
+
+def figure1(n=201, step=0.05, eps_max=1.0):
+    """Figure 1 of the paper: the effect of drag on the optimum angle.
+
+    Solid: Eq. 13 with r = 0; open diamonds: numerical optimum of the
+    linearized model (Eq. 9); broken: Cohen's Eq. 14; open circles: numerical
+    optimum of the quadratic law (Eq. 4) -- against eps_D (= alpha) from 0 to
+    ``eps_max``.
+
+    Parameters
+    ----------
+    n : int
+        Points of each smooth curve.
+    step : float
+        Spacing of the numerical points in eps_D.
+    eps_max : float
+        Right end of the axis.
+
+    Returns
+    -------
+    CourseFigure
+    """
+    e, eq13, cohen, lx, ly, qx, qy, lfail, qfail = _figure1_data(int(n), float(step),
+                                                                float(eps_max))
+    fig = _new_figure((6.6, 4.7), layout="constrained")
+    ax = fig.add_subplot()
+    ax.plot(e, eq13, "-", color=LINEAR_COLOUR, lw=1.8,
+            label=r"Eq. 13, $r$ = 0 (perturbation, linearized)", gid="eq13")
+    ax.plot(lx, ly, "D", mfc="none", color=LINEAR_COLOUR, mec=LINEAR_COLOUR, mew=1.3, ms=6,
+            ls="none",
+            label="numerical optimum, linearized Eq. 9", gid="linear_numerical", clip_on=False)
+    ax.plot(e, cohen, "--", color=QUADRATIC_COLOUR, lw=1.8,
+            label="Eq. 14 (Cohen et al.)", gid="cohen")
+    ax.plot(qx, qy, "o", mfc="none", color=QUADRATIC_COLOUR, mec=QUADRATIC_COLOUR, mew=1.3,
+            ms=6.5, ls="none",
+            label="numerical optimum, quadratic law Eq. 4", gid="quadratic_numerical",
+            clip_on=False)
+    ax.set_xlim(0, eps_max)
+    ax.set_xlabel(r"drag-to-weight ratio $\varepsilon_D$ ($= \alpha$ in the linearized model)")
+    ax.set_ylabel(THETA_OPT_LABEL)
+    title = "Figure 1. Drag lowers the optimum angle, less under the quadratic law"
+    ax.set_title(title, fontsize=10.5)
+    ax.legend(fontsize=8.5, loc="lower left")
+    ax.grid(alpha=0.3)
+    notes = _failure_notes("linearized", r"$\varepsilon_D$", lfail) + \
+        _failure_notes("quadratic law", r"$\varepsilon_D$", qfail)
+    _draw_notes(ax, notes, y0=0.3)
+    end = []
+    if len(ly) and lx[-1] == e[-1]:
+        end.append(f"linearized numerical {ly[-1]:.1f} degrees")
+    end.append(f"Eq. 13 {eq13[-1]:.1f}")
+    end.append(f"Cohen's Eq. 14 {cohen[-1]:.1f}")
+    if len(qy) and qx[-1] == e[-1]:
+        end.append(f"quadratic law numerical {qy[-1]:.1f}")
+    alt = (f"Line chart of the optimum projection angle in degrees against the drag-to-weight "
+           f"ratio epsilon_D from 0 to {eps_max:g}. All four start at 45 degrees and fall: "
+           f"a solid line for the second-order perturbation solution Eq. 13 with r = 0, open "
+           f"diamonds for numerical optima of the linearized Eq. 9, a broken line for Cohen's "
+           f"Eq. 14 and open circles for numerical optima of the quadratic law Eq. 4. "
+           f"At epsilon_D = {eps_max:g}: " + ", ".join(end) + ". The linearized model "
+           f"lowers the angle about twice as much as the quadratic law.")
+    return _finish(fig, title, alt, notes)
+
+
+# ---------------------------------------------------------------------------
+# Figure 2: lift
+@lru_cache(maxsize=4)
+def _figure2_data(n, step, eps_max):
+    b = np.linspace(0.0, eps_max, n)
+    eq16 = _deg([formulas.lift_only_optimum_angle(x) for x in b])
+    eq13 = _deg([formulas.perturbation_optimum_angle(0.0, beta=x) for x in b])
+    pts = _grid(step, eps_max)
+    qx, qy, qfail = _numerical_optima(lambda x: QuadraticAero(eps_l=x), pts)
+    # the numerical optimum of Eq. 9 with alpha = 0 is not drawn (it is Eq. 16);
+    # its largest distance from Eq. 16 is printed in the figure's note
+    lx, ly, _ = _numerical_optima(lambda x: LinearAero(beta=x), pts)
+    lin_dev = max((abs(y - math.degrees(formulas.lift_only_optimum_angle(x)))
+                   for x, y in zip(lx, ly)), default=math.nan)
+    return (*_readonly(b, eq16, eq13, qx, qy), tuple(qfail), float(lin_dev))
+
+
+def figure2(n=201, step=0.05, eps_max=1.0):
+    """Figure 2 of the paper: the effect of lift on the optimum angle (no drag).
+
+    Solid: the exact Eq. 16; broken: Eq. 13 with alpha = 0; open circles:
+    numerical optimum of the quadratic law with lift alone (eps_D = 0) --
+    against eps_L (= beta) from 0 to ``eps_max``.  A faint note gives how far
+    the circles lie from Eq. 16 (close, not exact: errata 10).
+
+    Parameters
+    ----------
+    n : int
+        Points of each smooth curve.
+    step : float
+        Spacing of the numerical points in eps_L.
+    eps_max : float
+        Right end of the axis.
+
+    Returns
+    -------
+    CourseFigure
+    """
+    b, eq16, eq13, qx, qy, qfail, lin_dev = _figure2_data(int(n), float(step), float(eps_max))
+    fig = _new_figure((6.6, 4.7), layout="constrained")
+    ax = fig.add_subplot()
+    ax.plot(b, eq16, "-", color=OKABE_ITO["black"], lw=1.8,
+            label=r"Eq. 16 (exact, linearized, $\alpha$ = 0)", gid="eq16")
+    ax.plot(b, eq13, "--", color=LINEAR_COLOUR, lw=1.8,
+            label=r"Eq. 13 with $\alpha$ = 0 (perturbation)", gid="eq13")
+    ax.plot(qx, qy, "o", mfc="none", color=QUADRATIC_COLOUR, mec=QUADRATIC_COLOUR, mew=1.3,
+            ms=6.5, ls="none",
+            label=r"numerical optimum, quadratic lift ($\varepsilon_D$ = 0)",
+            gid="quadratic_numerical", clip_on=False)
+    ax.set_xlim(0, eps_max)
+    ax.set_ylim(bottom=0)
+    ax.set_xlabel(r"lift-to-weight ratio $\varepsilon_L$ ($= \beta$ in the linearized model)")
+    ax.set_ylabel(THETA_OPT_LABEL)
+    title = "Figure 2. Lift lowers the optimum angle, faster and faster"
+    ax.set_title(title, fontsize=10.5)
+    ax.legend(fontsize=8.5, loc="lower left")
+    ax.grid(alpha=0.3)
+    dev = np.abs(qy - np.degrees([formulas.lift_only_optimum_angle(x) for x in qx]))
+    qmax = float(dev.max()) if len(dev) else math.nan
+    note = (f"Quadratic law vs Eq. 16: largest difference {qmax:.2f}{DEG} (close, not exact). "
+            f"Numerical optima of Eq. 9 (not drawn) match Eq. 16 within {lin_dev:.0e}{DEG}.")
+    notes = [note] + _failure_notes("quadratic law", r"$\varepsilon_L$", qfail)
+    ax.text(0.98, 0.985, "\n".join(_wrap(note, 62)), transform=ax.transAxes,
+            fontsize=7.5, color="0.35", ha="right", va="top", gid="note")
+    _draw_notes(ax, notes[1:], y0=0.3)
+    alt = (f"Line chart of the optimum projection angle in degrees against the lift-to-weight "
+           f"ratio epsilon_L from 0 to {eps_max:g}, without drag. The exact solution Eq. 16 "
+           f"(solid) falls ever faster from 45 degrees to {eq16[-1]:.1f} degrees; the "
+           f"second-order perturbation Eq. 13 with alpha = 0 (broken) follows it up to about "
+           f"0.5 and ends at {eq13[-1]:.1f} degrees; numerical optima of the quadratic lift law "
+           f"(open circles) lie within {qmax:.2f} degrees of Eq. 16.")
+    return _finish(fig, title, alt, notes)
+
+
+def _wrap(text, width):
+    words, lines, cur = text.split(), [], ""
+    for w in words:
+        if cur and len(cur) + 1 + len(w) > width:
+            lines.append(cur)
+            cur = w
+        else:
+            cur = f"{cur} {w}".strip()
+    return lines + ([cur] if cur else [])
+
+
+# ---------------------------------------------------------------------------
+# Figure 3: drag and lift together
+FIG3_MARKERS = {0.0: "o", 1.0: "D"}   # the caption: circles and diamonds, Eq. 9 numerical
+
+
+@lru_cache(maxsize=4)
+def _figure3_data(r_values, n, step, alpha_max, numerical_r):
+    a = np.linspace(0.0, alpha_max, n)
+    curves = tuple(_readonly(_deg([formulas.perturbation_optimum_angle(x, r) for x in a]))[0]
+                   for r in r_values)
+    pts = _grid(step, alpha_max)
+    numeric = {}
+    for r in numerical_r:
+        x, y, fail = _numerical_optima(lambda al, r=r: LinearAero(alpha=al, beta=r * al), pts)
+        numeric[r] = (*_readonly(x, y), tuple(fail))
+    return _readonly(a)[0], curves, numeric
+
+
+def figure3(r_values=(0.0, 0.5, 1.0, 1.5, 2.0), n=201, step=0.05, alpha_max=1.0):
+    """Figure 3 of the paper: drag and lift together.
+
+    Eq. 13 for each lift-to-drag ratio r in ``r_values`` (solid lines), with the
+    numerical optimum of the linearized Eq. 9 for r = 0 (open circles) and
+    r = 1 (open diamonds), against eps_D (= alpha).  Angles below 0 (where the
+    truncated series breaks down) fall off the bottom of the axes; a note says
+    where.
+
+    Returns
+    -------
+    CourseFigure
+    """
+    r_values = tuple(float(r) for r in r_values)
+    numerical_r = tuple(r for r in FIG3_MARKERS)
+    a, curves, numeric = _figure3_data(r_values, int(n), float(step), float(alpha_max),
+                                       numerical_r)
+    fig = _new_figure((6.6, 4.7), layout="constrained")
+    ax = fig.add_subplot()
+    colour_of = {}
+    for k, (r, y) in enumerate(zip(r_values, curves)):
+        colour_of[r] = PALETTE[k % len(PALETTE)]
+        ax.plot(a, y, "-", color=colour_of[r], lw=1.7, label=rf"Eq. 13, $r$ = {r:g}",
+                gid=f"eq13_r{r:g}")
+    notes = []
+    for r, (x, y, fail) in numeric.items():
+        colour = colour_of.get(r, OKABE_ITO["black"])
+        ax.plot(x, y, FIG3_MARKERS[r], mfc="none", color=colour, mec=colour, mew=1.3,
+                ms=6.5 if FIG3_MARKERS[r] == "o" else 6, ls="none",
+                label=rf"numerical optimum of Eq. 9, $r$ = {r:g}", gid=f"numerical_r{r:g}",
+                clip_on=False)
+        notes += _failure_notes(f"Eq. 9, r = {r:g}", r"$\alpha$", list(fail))
+    negative = [(r, a[np.argmax(y < 0)]) for r, y in zip(r_values, curves) if (y < 0).any()]
+    for r, where in negative:
+        notes.append(rf"Eq. 13 with $r$ = {r:g} drops below 0{DEG} at $\alpha$ > {where:.2f}"
+                     " (the truncated series breaks down)")
+    ax.set_xlim(0, alpha_max)
+    ax.set_ylim(0, 46.5)
+    ax.set_xlabel(r"drag-to-weight ratio $\varepsilon_D$ ($= \alpha$); lift $\beta = r\,\alpha$")
+    ax.set_ylabel(THETA_OPT_LABEL)
+    title = "Figure 3. Drag and lift together: the more lift per drag, the flatter the throw"
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=8, loc="lower left", ncol=1)
+    ax.grid(alpha=0.3)
+    for k, text in enumerate(notes):
+        ax.text(0.98, 0.985 - 0.05 * k, text, transform=ax.transAxes, fontsize=7.5,
+                color="0.35", ha="right", va="top", gid="note")
+    ends = ", ".join(f"r = {r:g}: {y[-1]:.1f}" for r, y in zip(r_values, curves))
+    alt = (f"Line chart of the optimum projection angle in degrees against the drag-to-weight "
+           f"ratio epsilon_D (= alpha) from 0 to {alpha_max:g}, one solid line of the "
+           f"second-order perturbation solution Eq. 13 for each lift-to-drag ratio r; all start "
+           f"at 45 degrees, and the larger r, the steeper and straighter they fall. Values at "
+           f"alpha = {alpha_max:g} in degrees: {ends}. Open circles (r = 0) and open diamonds "
+           f"(r = 1) are numerical optima of the linearized Eq. 9"
+           + (f", which end at {numeric[0.0][1][-1]:.1f} and {numeric[1.0][1][-1]:.1f} degrees."
+              if len(numeric[0.0][1]) and len(numeric[1.0][1]) else "."))
+    return _finish(fig, title, alt, notes)
+
+
+# ---------------------------------------------------------------------------
+# Figure 4: the extended projection model
+def _arrow(ax, start, end, colour, lw=2.2, gid=None, style="-|>", ls="-"):
+    arr = FancyArrowPatch(start, end, arrowstyle=style, mutation_scale=16, lw=lw,
+                          color=colour, shrinkA=0, shrinkB=0, linestyle=ls, gid=gid)
+    ax.add_patch(arr)
+    return arr
+
+
+def _angle_arc(ax, centre, radius, start_deg, end_deg, colour, label, label_radius=None,
+               gid=None, fontsize=13):
+    ax.add_patch(Arc(centre, 2 * radius, 2 * radius, theta1=start_deg, theta2=end_deg,
+                     color=colour, lw=1.4, gid=gid))
+    mid = math.radians(0.5 * (start_deg + end_deg))
+    rr = label_radius or 1.3 * radius
+    ax.text(centre[0] + rr * math.cos(mid), centre[1] + rr * math.sin(mid), label,
+            color=colour, fontsize=fontsize, ha="center", va="center")
+
+
+def draw_velocity_triangle(ax, gamma, psi, *, labels=True, fontsize=13):
+    """The velocity triangle of the extended projection model (Eqs. 17, 21).
+
+    V (the platform, length gamma, horizontal), then w (length 1, at the
+    projection angle psi to the horizontal), and their resultant q_i at the
+    initial angle theta -- all in units of w, positions from
+    :func:`projlib.runup.launch_velocity`.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    gamma : float
+        Speed ratio V/w >= 0.
+    psi : float
+        Projection angle in radians, in [0, pi/2].
+    labels : bool
+        Write the symbols next to the arrows and angles.
+
+    Returns
+    -------
+    dict
+        ``{"u": u_i, "v": v_i, "theta": theta, "speed": q_i}`` (units of w, radians).
+    """
+    u, v = runup.launch_velocity(gamma, psi)
+    theta = runup.launch_angle(gamma, psi)
+    speed = math.hypot(u, v)
+    c_v, c_w, c_q = OKABE_ITO["vermillion"], OKABE_ITO["blue"], OKABE_ITO["black"]
+    if gamma > 0:
+        _arrow(ax, (0, 0), (gamma, 0), c_v, gid="V")
+    _arrow(ax, (gamma, 0), (u, v), c_w, gid="w")
+    _arrow(ax, (0, 0), (u, v), c_q, lw=2.6, gid="q_i")
+    ax.plot([gamma, gamma + 1.15], [0, 0], ":", color="0.5", lw=1)      # horizontal at V's tip
+    ax.plot([0, max(u, gamma) + 0.25], [0, 0], "-", color="0.75", lw=0.8, zorder=0)
+    if labels:
+        ax.text(0.5 * gamma, -0.09, r"$V$", color=c_v, fontsize=fontsize, ha="center", va="top")
+        ax.text(gamma + 0.5 * math.cos(psi) + 0.08 * math.sin(psi),
+                0.5 * v - 0.08 * math.cos(psi), r"$w$", color=c_w, fontsize=fontsize,
+                ha="left", va="top")
+        ax.text(0.5 * u - 0.1 * math.sin(theta), 0.5 * v + 0.1 * math.cos(theta), r"$q_i$",
+                color=c_q, fontsize=fontsize, ha="right", va="bottom")
+        _angle_arc(ax, (gamma, 0), 0.28, 0, math.degrees(psi), c_w, r"$\psi$", gid="psi_arc",
+                   fontsize=fontsize)
+        if gamma > 0:
+            _angle_arc(ax, (0, 0), 0.5, 0, math.degrees(theta), c_q, r"$\theta$",
+                       label_radius=0.62, gid="theta_arc", fontsize=fontsize)
+    return {"u": u, "v": v, "theta": theta, "speed": speed}
+
+
+def figure4(gamma=0.6, zeta=-0.3):
+    """Figure 4 of the paper: the extended projection model, as a schematic.
+
+    Left: a point mass projected with speed w at the projection angle psi from
+    a platform moving at speed V.  Right: the initial velocity q_i as the
+    resultant of V and w (the velocity triangle), at the initial angle theta.
+    Drawn to scale for ``gamma`` = V/w at its optimum psi for landing height
+    ``zeta`` (default: a shot put, Sec. 4), from :func:`projlib.runup.optimum`.
+
+    Returns
+    -------
+    CourseFigure
+    """
+    opt = runup.optimum(gamma, zeta)
+    psi = opt.psi
+    u, v = runup.launch_velocity(gamma, psi)
+    y_lim = (-0.32, max(1.45, v + 0.3))
+    left_x = (-0.4, 2.2)
+    right_x = (-0.15, max(u, gamma + 1.15) + 0.2)
+    fig = _new_figure((9.4, 4.0))
+    fig.subplots_adjust(left=0.01, right=0.99, bottom=0.02, top=0.86, wspace=0.06)
+    left, right = fig.subplots(1, 2, gridspec_kw={
+        "width_ratios": [left_x[1] - left_x[0], right_x[1] - right_x[0]]})
+    # left: the platform and the projection relative to it
+    c_v, c_w = OKABE_ITO["vermillion"], OKABE_ITO["blue"]
+    left.plot([-0.35, 2.15], [0, 0], color="0.3", lw=1.2)
+    for k in range(13):
+        x0 = -0.3 + 0.2 * k
+        left.plot([x0, x0 - 0.08], [0, -0.08], color="0.55", lw=0.8)
+    left.add_patch(Rectangle((0.0, 0.02), 1.0, 0.32, facecolor="0.9", edgecolor="0.3", lw=1.2,
+                             gid="platform"))
+    left.text(0.5, 0.18, "platform", ha="center", va="center", fontsize=10, color="0.25")
+    _arrow(left, (1.08, 0.18), (1.08 + 0.45 + 0.35 * gamma, 0.18), c_v, gid="V_platform")
+    left.text(1.25 + 0.2 * gamma, 0.22, r"$V$", color=c_v, fontsize=13, va="bottom")
+    mass = (0.5, 0.46)
+    left.plot(*mass, "o", color="0.1", ms=10, gid="point_mass", zorder=5)
+    tip = (mass[0] + 0.95 * math.cos(psi), mass[1] + 0.95 * math.sin(psi))
+    _arrow(left, mass, tip, c_w, gid="w_relative")
+    left.plot([mass[0], mass[0] + 1.0], [mass[1], mass[1]], ":", color="0.5", lw=1)
+    _angle_arc(left, mass, 0.3, 0, math.degrees(psi), c_w, r"$\psi$")
+    left.text(mass[0] + 0.5 * math.cos(psi) - 0.06, mass[1] + 0.5 * math.sin(psi) + 0.04,
+              r"$w$", color=c_w, fontsize=13, ha="right", va="bottom")
+    left.text(0.5, 0.97, "(left) projection with speed $w$ at angle $\\psi$\nfrom a platform "
+              "moving at speed $V$", transform=left.transAxes, ha="center", va="top",
+              fontsize=9.5)
+    # right: the velocity triangle
+    tri = draw_velocity_triangle(right, gamma, psi)
+    right.text(0.5, 0.97, "(right) initial velocity $q_i$ at angle $\\theta$:\nthe resultant "
+               "of $V$ and $w$ (velocity triangle)", transform=right.transAxes, ha="center",
+               va="top", fontsize=9.5)
+    for a, xl in ((left, left_x), (right, right_x)):
+        a.set_xlim(*xl)
+        a.set_ylim(*y_lim)
+        a.set_aspect("equal")
+        a.set_axis_off()
+    right.text(0.99, 0.02,
+               rf"drawn for $\gamma = V/w$ = {gamma:g}: optimum $\psi$ = {opt.psi_deg:.1f}{DEG},"
+               "\n"
+               rf"$\theta$ = {opt.theta_deg:.1f}{DEG}, $q_i$ = {tri['speed']:.3f} $w$"
+               rf" ($\zeta$ = {zeta:g})",
+               transform=right.transAxes, fontsize=8, color="0.35", ha="right", va="bottom")
+    title = "Figure 4. The extended projection model: run-up speed V plus throw speed w"
+    fig.suptitle(title, fontsize=11)
+    alt = (f"Schematic in two parts. Left: a point mass on a platform that moves to the right "
+           f"at speed V is projected with speed w at the projection angle psi above the "
+           f"horizontal. Right: the velocity triangle - the horizontal vector V followed by w at "
+           f"angle psi add up to the initial velocity q_i at the smaller initial angle theta. "
+           f"Drawn to scale for gamma = V/w = {gamma:g} at its optimum: psi = "
+           f"{opt.psi_deg:.1f} degrees, theta = {opt.theta_deg:.1f} degrees, q_i = "
+           f"{tri['speed']:.3f} w (landing height zeta = {zeta:g}).")
+    fig._projlib_triangle = tri
+    return _finish(fig, title, alt)
+
+
+# ---------------------------------------------------------------------------
+# Figure 5: run-up
+@lru_cache(maxsize=4)
+def _figure5_data(zetas, gamma_min, gamma_max, n):
+    g = np.logspace(math.log10(gamma_min), math.log10(gamma_max), n)
+    out = {}
+    for z in zetas:
+        opts = [runup.optimum(float(x), z) for x in g]
+        out[z] = tuple(_readonly([o.psi_deg for o in opts], [o.theta_deg for o in opts]))
+    return _readonly(g)[0], out
+
+
+def figure5(zetas=(0.25, 0.0, -0.5, -1.0), gamma_min=0.01, gamma_max=100.0, n=241):
+    """Figure 5 of the paper: optimum angles with run-up (Eqs. 19-21).
+
+    psi_opt (broken) and theta_opt (solid) against the speed ratio gamma on a
+    log axis, for zeta = 0.25, 0, -0.5 and -1.0 in the paper's colours blue,
+    black, red and green (:data:`FIG5_STYLES`; each zeta also has its own line
+    width and marker, so the figure reads in greyscale).  From
+    :func:`projlib.runup.optimum`; zeta in units of w**2/g.
+
+    Returns
+    -------
+    CourseFigure
+    """
+    zetas = tuple(float(z) for z in zetas)
+    g, data = _figure5_data(zetas, float(gamma_min), float(gamma_max), int(n))
+    fig = _new_figure((6.8, 4.9), layout="constrained")
+    ax = fig.add_subplot()
+    every = max(1, n // 8)
+    zeta_handles = []
+    for k, z in enumerate(zetas):
+        name, colour, lw, marker = FIG5_STYLES.get(z, (None, PALETTE[k % len(PALETTE)], 1.6, "o"))
+        psi, theta = data[z]
+        off = (k * every // len(zetas)) % every
+        common = dict(color=colour, lw=lw, marker=marker, ms=5.5, markevery=(off, every),
+                      mfc=colour, mec="white", mew=0.6)
+        ax.plot(g, theta, "-", gid=f"theta_zeta{z:g}", **common,
+                label=rf"$\theta_{{\mathrm{{opt}}}}$, $\zeta = {z:g}$")
+        ax.plot(g, psi, "--", gid=f"psi_zeta{z:g}", **common,
+                label=rf"$\psi_{{\mathrm{{opt}}}}$, $\zeta = {z:g}$")
+        zeta_handles.append(Line2D([], [], color=colour, lw=lw, marker=marker, mfc=colour,
+                                   mec="white", label=rf"$\zeta = {z:g}$"
+                                   + (f" ({name})" if name else "")))
+    ax.set_xscale("log")
+    ax.set_xlim(gamma_min, gamma_max)
+    ax.set_ylim(0, 90)
+    ax.set_yticks(range(0, 91, 15))
+    ax.set_xlabel(r"speed ratio $\gamma = V/w$ (log scale)")
+    ax.set_ylabel(r"optimum angle (degrees)")
+    title = "Figure 5. Run-up raises the projection angle ψ and lowers the initial angle θ"
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3, which="both", lw=0.5)
+    leg1 = ax.legend(handles=zeta_handles, fontsize=8.5, loc="upper left",
+                     title="landing height", title_fontsize=8.5)
+    ax.add_artist(leg1)
+    style_handles = [
+        Line2D([], [], color="0.2", ls="-", lw=1.8,
+               label=r"$\theta_{\mathrm{opt}}$ (initial angle, solid)"),
+        Line2D([], [], color="0.2", ls="--", lw=1.8,
+               label=r"$\psi_{\mathrm{opt}}$ (projection angle, broken)"),
+    ]
+    ax.legend(handles=style_handles, fontsize=8.5, loc="lower left")
+    i1 = int(np.argmin(np.abs(g - 1.0)))
+    vals = ", ".join(f"zeta = {z:g}: psi {data[z][0][i1]:.1f}, theta {data[z][1][i1]:.1f}"
+                     for z in zetas)
+    alt = (f"Line chart against the speed ratio gamma = V/w on a logarithmic axis from "
+           f"{gamma_min:g} to {gamma_max:g}. For each landing height (zeta = 0.25 blue, 0 black, "
+           f"-0.5 red, -1.0 green) a broken line shows the optimum projection angle psi_opt "
+           f"rising towards 90 degrees and a solid line the optimum initial angle theta_opt "
+           f"falling towards 0, both changing fastest between gamma = 0.1 and 10. At gamma = 1, "
+           f"in degrees: {vals}.")
+    return _finish(fig, title, alt)
+
+
+# ---------------------------------------------------------------------------
+#: name -> function, in the paper's order.
+FIGURES = {"figure1": figure1, "figure2": figure2, "figure3": figure3,
+           "figure4": figure4, "figure5": figure5}
+
+
+def save_all(out_dir, formats=("png", "svg"), dpi=150):
+    """Write Figures 1-5 to ``out_dir`` as ``figure1.png``, ``figure1.svg``, ...
+
+    Each file carries the figure's title and alt text as metadata (PNG text
+    chunks and SVG Dublin Core ``Title``/``Description``).
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Created if missing.
+    formats : sequence of str
+        File formats (matplotlib's names: "png", "svg", "pdf", ...).
+    dpi : int
+        Resolution of raster formats.
+
+    Returns
+    -------
+    list of Path
+        The files written, figure by figure.
+    """
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for name, make in FIGURES.items():
+        fig = make()
+        for fmt in formats:
+            paths.append(save_figure(fig, out / f"{name}.{fmt}", dpi=dpi))
+    return paths

@@ -1,0 +1,822 @@
+"""Interactive explorers for the lessons, one per notebook.
+
+Each explorer has two halves:
+
+* a plain function ``update_<name>(fig=None, **controls) -> dict`` that draws
+  the picture for the given control values into a matplotlib Figure and
+  returns the numbers it shows (tests and notebooks call it directly, no
+  browser needed); and
+* a builder ``<name>_explorer()`` that returns an :class:`Explorer`, an
+  ipywidgets ``VBox`` of sliders, the picture (a PNG in a ``widgets.Image``,
+  no ipympl needed) and the numbers as text.  The picture is drawn once at
+  build time, so a sensible figure shows before anyone touches a control.
+  Sliders use ``continuous_update=False``: the figure is redrawn when a
+  slider is released.
+
+=====================  =========  ==============================================
+builder                lesson     controls (:data:`CONTROLS`)
+=====================  =========  ==============================================
+:func:`vacuum_explorer`        01  launch angle, landing height zeta
+:func:`drag_explorer`          02  eps_D, model (quadratic Eq. 4 / linearized Eq. 9)
+:func:`lift_explorer`          03  beta (= eps_L), lift alone, exact Eqs. 15-16
+:func:`combined_explorer`      04  eps_D (= alpha), lift-to-drag ratio r
+:func:`perturbation_explorer`  05  order, alpha, r
+:func:`runup_explorer`         06  speed ratio gamma, landing height zeta
+=====================  =========  ==============================================
+
+All physics comes from projlib; a case without an optimum (strong lift, a
+landing height above the apex) is shown as a message on the figure and in
+the returned dict's ``"message"``, never as a silent NaN: numbers that do not
+exist are ``None``.
+"""
+import io
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import ipywidgets as widgets
+import numpy as np
+
+from . import formulas, runup
+from .errors import ProjlibError
+from .flight import flight_range, trajectory
+from .models import LinearAero, QuadraticAero, Vacuum
+from .optimum import optimum_angle
+from .plotting import (DEG, T_OPT, LINEAR_COLOUR, OKABE_ITO, PALETTE, QUADRATIC_COLOUR,
+                       THETA_OPT_LABEL, CourseFigure, draw_velocity_triangle,
+                       plot_trajectories, range_curve)
+
+__all__ = [
+    "Control", "CONTROLS", "UPDATES", "BUILDERS", "Explorer", "new_figure", "render_png",
+    "update_vacuum", "update_drag", "update_lift", "update_combined",
+    "update_perturbation", "update_runup",
+    "vacuum_explorer", "drag_explorer", "lift_explorer", "combined_explorer",
+    "perturbation_explorer", "runup_explorer",
+]
+
+#: Resolution of the explorers' pictures (dots per inch).
+WIDGET_DPI = 90
+
+
+@dataclass(frozen=True)
+class Control:
+    """One control of an explorer: a slider (float or int) or a toggle."""
+
+    name: str
+    label: str
+    min: object
+    max: object
+    default: object
+    step: float = None
+    kind: str = "float"          # "float", "int" or "toggle"
+    options: tuple = ()
+    readout: str = ".2f"
+    help: str = ""
+
+    @property
+    def test_values(self):
+        """The values every test runs: minimum, maximum and default."""
+        return (self.min, self.max, self.default)
+
+    def widget(self):
+        style = {"description_width": "initial"}
+        layout = widgets.Layout(width="auto" if self.kind == "toggle" else "340px")
+        if self.kind == "toggle":
+            return widgets.ToggleButtons(options=list(self.options), value=self.default,
+                                         description=self.label, tooltip=self.help,
+                                         style=style)
+        cls = widgets.IntSlider if self.kind == "int" else widgets.FloatSlider
+        kwargs = {} if self.kind == "int" else {"readout_format": self.readout}
+        return cls(min=self.min, max=self.max, step=self.step, value=self.default,
+                   description=self.label, continuous_update=False, tooltip=self.help,
+                   style=style, layout=layout, **kwargs)
+
+
+def _toggle(name, label, options, default, help=""):
+    return Control(name, label, options[0], options[-1], default, kind="toggle",
+                   options=tuple(options), help=help)
+
+
+#: explorer name -> its controls, in display order.
+CONTROLS = {
+    "vacuum": (
+        Control("theta_deg", "launch angle θ (°)", 0.0, 90.0, 30.0, 1.0, readout=".0f",
+                help="launch angle above the horizontal, degrees"),
+        Control("zeta", "landing height ζ", -1.0, 0.4, 0.0, 0.05,
+                help="landing height minus launch height, units of q_i²/g"),
+    ),
+    "drag": (
+        Control("eps_d", "drag ε_D", 0.0, 2.0, 0.5, 0.05,
+                help="drag-to-weight ratio (Eq. 6); alpha of the linearized model"),
+        _toggle("model", "model", ("quadratic", "linear"), "quadratic",
+                help="quadratic law Eq. 4, or the linearized Eq. 9 with alpha = eps_D"),
+    ),
+    "lift": (
+        Control("beta", "lift β (= ε_L)", 0.0, 2.0, 0.5, 0.02,
+                help="lift parameter of the linearized model with no drag (Eqs. 15-16)"),
+    ),
+    "combined": (
+        Control("alpha", "drag ε_D (= α)", 0.0, 1.0, 0.3, 0.05,
+                help="drag parameter of the linearized model"),
+        Control("r", "lift-to-drag r", 0.0, 3.0, 1.0, 0.1, readout=".1f",
+                help="lift-to-drag ratio r = beta/alpha"),
+    ),
+    "perturbation": (
+        Control("order", "order", 0, 8, 2, 1, kind="int",
+                help="order of the perturbation series in alpha (2 is the paper's Eq. 13)"),
+        Control("alpha", "drag α", 0.0, 1.0, 0.5, 0.05, help="drag parameter"),
+        Control("r", "lift-to-drag r", 0.0, 2.0, 0.0, 0.1, readout=".1f",
+                help="lift-to-drag ratio r = beta/alpha"),
+    ),
+    "runup": (
+        Control("gamma", "run-up γ = V/w", 0.0, 3.0, 0.6, 0.05,
+                help="platform speed over projection speed"),
+        Control("zeta", "landing height ζ", -1.0, 0.4, -0.3, 0.05,
+                help="landing height minus release height, units of w²/g"),
+    ),
+}
+
+_FIGSIZES = {"vacuum": (10.0, 4.0), "drag": (10.0, 4.1), "lift": (10.0, 4.1),
+             "combined": (10.0, 4.0), "perturbation": (10.0, 4.0), "runup": (10.0, 4.0)}
+
+
+#: Fixed margins (fractions of the figure): a layout engine would double the drawing time.
+_MARGINS = {"left": 0.085, "right": 0.985, "bottom": 0.13, "top": 0.84, "wspace": 0.3}
+
+
+def new_figure(name):
+    """An empty Figure of the size explorer ``name`` uses (fixed margins, no layout engine)."""
+    fig = CourseFigure(figsize=_FIGSIZES[name], dpi=WIDGET_DPI)
+    fig.subplots_adjust(**_MARGINS)
+    return fig
+
+
+def render_png(fig, dpi=WIDGET_DPI):
+    """The figure as PNG bytes (what the explorer displays)."""
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    return buf.getvalue()
+
+
+def _two_axes(fig, name, ratios=(1.2, 1.0)):
+    fig = new_figure(name) if fig is None else fig
+    fig.clear()
+    axes = fig.subplots(1, 2, gridspec_kw={"width_ratios": list(ratios), **_MARGINS})
+    return fig, axes
+
+
+def _message(ax, text):
+    """Write an explanation on an axes where a picture cannot be drawn."""
+    ax.text(0.5, 0.5, "\n".join(_wrap(text, 48)), transform=ax.transAxes, ha="center",
+            va="center", fontsize=9, color=OKABE_ITO["vermillion"],
+            bbox={"boxstyle": "round", "fc": "white", "ec": OKABE_ITO["vermillion"]},
+            gid="message", zorder=10)
+
+
+def _wrap(text, width):
+    words, lines, cur = str(text).split(), [], ""
+    for w in words:
+        if cur and len(cur) + 1 + len(w) > width:
+            lines.append(cur)
+            cur = w
+        else:
+            cur = f"{cur} {w}".strip()
+    return lines + ([cur] if cur else [])
+
+
+def _f(x):
+    """A plain float, or None for a number that does not exist."""
+    return None if x is None or not math.isfinite(x) else float(x)
+
+
+def _grid(step, top):
+    k = int(math.floor(top / step + 1e-9))
+    return tuple(round(i * step, 12) for i in range(k + 1))
+
+
+def _fig_title(fig, text):
+    fig.suptitle(text, fontsize=10.5)
+    fig._projlib_alt = text
+
+
+# ---------------------------------------------------------------------------
+# 01 vacuum
+def update_vacuum(fig=None, *, theta_deg=30.0, zeta=0.0):
+    """Lesson 01: the flight at ``theta_deg`` and the optimum of Eq. 10, for landing height zeta.
+
+    Left: the two flights (the chosen one, the optimum dashed).  Right: range
+    against angle with both marked; angles whose apex is below zeta are shaded.
+
+    Returns
+    -------
+    dict
+        theta_deg, theta_opt_deg (Eq. 10), range (at theta, None if no landing),
+        max_range, loss_percent, flight_time, message.
+    """
+    fig, (ax_t, ax_r) = _two_axes(fig, "vacuum")
+    model = Vacuum()
+    th = math.radians(theta_deg)
+    theta_opt = formulas.vacuum_optimum_angle(zeta)                   # Eq. 10
+    max_range = formulas.vacuum_max_range(zeta)
+    plot_trajectories(model, [th], zeta, ax=ax_t)
+    ax_t.set_title("flights", fontsize=10)
+    got = ax_t._projlib_flights[0][1]
+    message = "" if not isinstance(got, str) else got
+    rng = None if message else got.range
+    ftime = None if message else got.flight_time
+    # range against angle
+    angles = np.linspace(0.0, math.pi / 2, 181)
+    L = range_curve(model, angles, zeta)
+    x = np.degrees(angles)
+    bad = np.isnan(L)
+    if bad.any():
+        ax_r.fill_between(x, 0, 1, where=bad, transform=ax_r.get_xaxis_transform(),
+                          color="0.9", label=r"apex below $\zeta$: no landing", gid="no_landing")
+    ax_r.plot(x, L, "-", color=PALETTE[0], lw=1.8, label=r"range $L(\theta)$", gid="range")
+    ax_r.plot([math.degrees(theta_opt)], [max_range], "*", ms=13, color="k",
+              label=f"Eq. 10: {T_OPT} = {math.degrees(theta_opt):.2f}{DEG}",
+              gid="optimum")
+    if rng is not None:
+        ax_r.plot([theta_deg], [rng], "o", ms=8, color=PALETTE[0], mfc="white", mew=2,
+                  label=f"θ = {theta_deg:.0f}{DEG}: L = {rng:.3f}", gid="current")
+    else:
+        _message(ax_r, message)
+    ax_r.set_xlim(0, 90)
+    ax_r.set_xticks(range(0, 91, 15))
+    ax_r.set_ylim(bottom=0)
+    ax_r.set_xlabel(r"launch angle $\theta$ (degrees)")
+    ax_r.set_ylabel(r"range $L$ (units of $q_i^2/g$)")
+    ax_r.legend(fontsize=8, loc="lower center")
+    ax_r.grid(alpha=0.3)
+    ax_r.set_title("range against angle", fontsize=10)
+    loss = None if rng is None else 100.0 * (1.0 - rng / max_range)
+    _fig_title(fig, f"Vacuum, landing height ζ = {zeta:g}: the best angle is "
+                    rf"{math.degrees(theta_opt):.1f}{DEG} (Eq. 10)")
+    return {"theta_deg": float(theta_deg), "theta_opt_deg": math.degrees(theta_opt),
+            "range": _f(rng), "max_range": max_range, "loss_percent": _f(loss),
+            "flight_time": _f(ftime), "message": message}
+
+
+# ---------------------------------------------------------------------------
+# 02 drag
+DRAG_ANGLES_DEG = (30.0, 45.0, 60.0)
+_DRAG_EPS_MAX = 2.0
+
+
+@lru_cache(maxsize=1)
+def _drag_curves():
+    e = np.linspace(0.0, _DRAG_EPS_MAX, 201)
+    eq13 = np.degrees([formulas.perturbation_optimum_angle(a) for a in e])
+    cohen = np.degrees([formulas.cohen_angle(a) for a in e])
+    pts = np.array(_grid(0.1, _DRAG_EPS_MAX))
+    lin, quad = [], []
+    for a in pts:
+        lin.append(_safe_theta_deg(LinearAero(alpha=a)))
+        quad.append(_safe_theta_deg(QuadraticAero(eps_d=a)))
+    return e, eq13, cohen, pts, np.array(lin, float), np.array(quad, float)
+
+
+def _safe_theta_deg(model, zeta=0.0):
+    try:
+        return optimum_angle(model, zeta).theta_deg
+    except ProjlibError:
+        return np.nan        # drawn as a gap: the curve has no point there (noted on the plot)
+
+
+def update_drag(fig=None, *, eps_d=0.5, model="quadratic"):
+    """Lesson 02: drag alone, quadratic law or linearized.
+
+    Left: flights at 30, 45 and 60 degrees and the optimum one.  Right:
+    theta_opt against eps_D for both models (numerical), Eq. 13 (r = 0) and
+    Cohen's Eq. 14, with the current point marked on the chosen model.
+
+    Returns
+    -------
+    dict
+        eps_d, model, theta_opt_deg, range, flight_time, vacuum_loss_percent
+        (range lost to drag, relative to the vacuum's 1), eq13_deg, cohen_deg, message.
+    """
+    if model not in ("quadratic", "linear"):
+        raise ValueError(f"model must be 'quadratic' or 'linear', got {model!r}")
+    fig, (ax_t, ax_o) = _two_axes(fig, "drag")
+    m = QuadraticAero(eps_d=eps_d) if model == "quadratic" else LinearAero(alpha=eps_d)
+    plot_trajectories(m, np.radians(DRAG_ANGLES_DEG), 0.0, ax=ax_t)
+    ax_t.set_title("flights", fontsize=10)
+    opt = ax_t._projlib_optimum
+    message = opt if isinstance(opt, str) else ""
+    e, eq13, cohen, pts, lin, quad = _drag_curves()
+    sel_lin = model == "linear"
+    ax_o.plot(e, eq13, "-", color=LINEAR_COLOUR, lw=1.4, alpha=1.0 if sel_lin else 0.45,
+              label=r"Eq. 13, $r$ = 0", gid="eq13")
+    ax_o.plot(e, cohen, "--", color=QUADRATIC_COLOUR, lw=1.4, alpha=0.45 if sel_lin else 1.0,
+              label="Eq. 14 (Cohen)", gid="cohen")
+    ax_o.plot(pts, lin, "D", mfc="none", color=LINEAR_COLOUR, mec=LINEAR_COLOUR, ms=5, ls="none",
+              alpha=1.0 if sel_lin else 0.45, label="linearized Eq. 9", gid="linear_numerical")
+    ax_o.plot(pts, quad, "o", mfc="none", color=QUADRATIC_COLOUR, mec=QUADRATIC_COLOUR, ms=5.5,
+              ls="none",
+              alpha=0.45 if sel_lin else 1.0, label="quadratic law Eq. 4",
+              gid="quadratic_numerical")
+    ax_o.axvline(eps_d, color="0.6", lw=0.8, ls=":")
+    if not message:
+        colour = LINEAR_COLOUR if sel_lin else QUADRATIC_COLOUR
+        ax_o.plot([eps_d], [opt.theta_deg], "D" if sel_lin else "o", ms=10, color=colour,
+                  mec="k", label=rf"now: {opt.theta_deg:.2f}{DEG}", gid="current", zorder=5)
+    else:
+        _message(ax_o, message)
+    ax_o.set_xlim(0, _DRAG_EPS_MAX)
+    ax_o.set_xlabel(r"drag-to-weight ratio $\varepsilon_D$ ($=\alpha$)")
+    ax_o.set_ylabel(THETA_OPT_LABEL)
+    ax_o.legend(fontsize=8, loc="lower left")
+    ax_o.grid(alpha=0.3)
+    ax_o.set_title("optimum angle against drag", fontsize=10)
+    name = "quadratic law" if model == "quadratic" else "linearized model"
+    _fig_title(fig, rf"Drag alone ({name}), $\varepsilon_D$ = {eps_d:g}: "
+               + (f"{T_OPT} = {opt.theta_deg:.2f}{DEG}" if not message
+                  else "no optimum"))
+    return {"eps_d": float(eps_d), "model": model,
+            "theta_opt_deg": None if message else opt.theta_deg,
+            "range": None if message else opt.range,
+            "flight_time": None if message else opt.flight_time,
+            "vacuum_loss_percent": None if message else max(0.0, 100.0 * (1.0 - opt.range)),
+            "eq13_deg": math.degrees(formulas.perturbation_optimum_angle(eps_d)),
+            "cohen_deg": math.degrees(formulas.cohen_angle(eps_d)), "message": message}
+
+
+# ---------------------------------------------------------------------------
+# 03 lift
+LIFT_ANGLES_DEG = (30.0, 60.0, 85.0)
+LOSS_OFFSETS_DEG = (-5.0, -2.0, 2.0, 5.0)
+#: Angle at which the limiting optimum flight (theta -> 0 at beta = 1) is drawn, degrees.
+LIFT_LIMIT_DEG = 0.5
+
+
+def update_lift(fig=None, *, beta=0.5):
+    """Lesson 03: lift alone (linearized, exact Eqs. 15-16) and how flat the maximum is.
+
+    Left: range against angle (Eq. 15 with the continuous branch), the
+    optimum of Eq. 16 and the points 2 and 5 degrees either side, with the
+    range they lose.  Right: flights at 30, 60 and 85 degrees and the optimum;
+    strong lift makes the steep ones loop (negative range).
+
+    Returns
+    -------
+    dict
+        beta, theta_opt_deg (Eq. 16), range_opt, eq13_deg (Eq. 13 with alpha = 0),
+        loss_percent ({offset_deg: per cent lost or None}), looping_deg (angles of the
+        drawn flights that loop backwards), note (the limit theta -> 0 at beta = 1), message.
+    """
+    fig, (ax_r, ax_t) = _two_axes(fig, "lift", ratios=(1.0, 1.15))
+    theta_opt = formulas.lift_only_optimum_angle(beta)                  # Eq. 16
+    L_opt = formulas.lift_only_range(beta, theta_opt)
+    angles = np.linspace(0.0, math.pi / 2, 361)
+    x = np.degrees(angles)
+    ax_r.plot(x, np.sin(2 * angles), ":", color="0.55", lw=1.2, label="vacuum", gid="vacuum")
+    ax_r.plot(x, formulas.lift_only_range(beta, angles), "-", color=PALETTE[0], lw=1.9,
+              label=f"Eq. 15, β = {beta:g}", gid="range")
+    t_deg = math.degrees(theta_opt)
+    ax_r.plot([t_deg], [L_opt], "*", ms=13, color="k", clip_on=False, zorder=5,
+              label=f"Eq. 16: {T_OPT} = {t_deg:.2f}{DEG}", gid="optimum")
+    ax_r.axhline(L_opt, color="0.6", lw=0.8, ls=":")
+    losses = {}
+    for d in LOSS_OFFSETS_DEG:
+        th = t_deg + d
+        if not 0.0 <= th <= 90.0:
+            losses[d] = None
+            continue
+        L = formulas.lift_only_range(beta, math.radians(th))
+        losses[d] = 100.0 * (1.0 - L / L_opt)
+    for k, d in enumerate((2.0, 5.0)):
+        pts = [(t_deg + s, formulas.lift_only_range(beta, math.radians(t_deg + s)))
+               for s in (-d, d) if losses[s] is not None]
+        worst = max(losses[s] for s in (-d, d) if losses[s] is not None)
+        ax_r.plot([p[0] for p in pts], [p[1] for p in pts], "o", ms=7, mfc="none", mew=1.8,
+                  color=PALETTE[k + 1], ls="none", clip_on=False, gid=f"offset_{d:g}",
+                  label=f"±{d:g}{DEG}: lose up to {_pct(worst)}")
+    ax_r.set_xlim(0, 90)
+    ax_r.set_xticks(range(0, 91, 15))
+    ax_r.set_xlabel(r"launch angle $\theta$ (degrees)")
+    ax_r.set_ylabel(r"range $L$ (units of $q_i^2/g$)")
+    ax_r.axhline(0, color="0.3", lw=0.6)
+    ax_r.legend(fontsize=8, loc="lower left")
+    ax_r.grid(alpha=0.3)
+    ax_r.set_title("range against angle: how flat is the top?", fontsize=10)
+    model = LinearAero(alpha=0.0, beta=beta)
+    plot_trajectories(model, np.radians(LIFT_ANGLES_DEG), 0.0, ax=ax_t, mark_optimum=False)
+    ax_t.set_title("flights (lift alone)", fontsize=10)
+    looping = [math.degrees(th) for th, tr in ax_t._projlib_flights
+               if not isinstance(tr, str) and float(np.min(tr.u)) < 0.0]
+    message, note = "", ""
+    try:
+        best = trajectory(model, theta_opt)
+        label = f"optimum {T_OPT} = {t_deg:.2f}{DEG}, L = {L_opt:.3f}"
+    except ProjlibError:
+        # beta = 1 exactly: at theta = 0 lift balances gravity and the flight stays level for
+        # ever; the optimum is the limit theta -> 0+, drawn at a small angle
+        best = trajectory(model, math.radians(LIFT_LIMIT_DEG))
+        label = f"{T_OPT} → 0 (drawn at {LIFT_LIMIT_DEG:g}{DEG}), L → {L_opt:.3f}"
+        note = (f"at θ = 0 exactly, β = 1 balances gravity and the flight stays level for "
+                f"ever: the maximum L = π is the limit θ → 0")
+        ax_t.text(0.02, 0.02, "\n".join(_wrap(note, 60)), transform=ax_t.transAxes,
+                  fontsize=7.5, color="0.35", va="bottom", gid="note")
+    ax_t.plot(best.x, best.y, "--", lw=2.4, color="k", label=label, gid="optimum_flight",
+              zorder=4)
+    ax_t.plot([best.range], [0.0], "v", color="k", ms=7)
+    ax_t.legend(fontsize=7.5, loc="upper right", framealpha=0.85)
+    if looping:
+        ax_t.text(0.02, 0.98, "loops backwards: " + ", ".join(f"{a:.0f}{DEG}" for a in looping),
+                  transform=ax_t.transAxes, fontsize=8, va="top", color=OKABE_ITO["vermillion"])
+    _fig_title(fig, f"Lift alone, β = {beta:g}: {T_OPT} = "
+                    rf"{t_deg:.2f}{DEG} (Eq. 16); 5{DEG} off costs at most "
+                    f"{_pct(max(v for k, v in losses.items() if abs(k) == 5 and v is not None))}")
+    return {"beta": float(beta), "theta_opt_deg": t_deg, "range_opt": L_opt,
+            "eq13_deg": math.degrees(formulas.perturbation_optimum_angle(0.0, beta=beta)),
+            "loss_percent": losses, "looping_deg": looping, "note": note, "message": message}
+
+
+def _pct(x):
+    if x is None or not math.isfinite(x):
+        return "n/a"
+    return f"{x:.2g} %" if abs(x) < 10 else f"{x:.0f} %"
+
+
+# ---------------------------------------------------------------------------
+# 04 combined
+@lru_cache(maxsize=64)
+def _linear_numerical(r, step=0.1, top=1.0):
+    pts = np.array(_grid(step, top))
+    return pts, np.array([_safe_theta_deg(LinearAero(alpha=a, beta=r * a)) for a in pts])
+
+
+def update_combined(fig=None, *, alpha=0.3, r=1.0):
+    """Lesson 04: drag and lift together in the linearized model; Eq. 13 against numerics.
+
+    Left: theta_opt against alpha for this r: Eq. 13 (solid), the numerical
+    optimum of Eq. 9 (diamonds) and, faint, the curve for r = 0.  Right: the
+    range against angle at the current (alpha, r), with both angles marked and
+    the range lost by throwing at Eq. 13's angle.
+
+    Returns
+    -------
+    dict
+        alpha, r, beta, eq13_deg, numerical_deg, difference_deg (Eq. 13 minus
+        numerical), loss_percent (range lost at Eq. 13's angle), message.
+    """
+    fig, (ax_o, ax_r) = _two_axes(fig, "combined", ratios=(1.0, 1.0))
+    beta = r * alpha
+    a = np.linspace(0.0, 1.0, 201)
+    ax_o.plot(a, np.degrees([formulas.perturbation_optimum_angle(x, 0.0) for x in a]), "-",
+              color="0.7", lw=1.2, label=r"Eq. 13, $r$ = 0", gid="eq13_r0")
+    ax_o.plot(a, np.degrees([formulas.perturbation_optimum_angle(x, r) for x in a]), "-",
+              color=PALETTE[0], lw=1.8, label=f"Eq. 13, r = {r:g}", gid="eq13")
+    pts, num = _linear_numerical(round(float(r), 10))
+    ax_o.plot(pts, num, "D", mfc="none", color=PALETTE[1], mec=PALETTE[1], ms=6, ls="none",
+              label=f"numerical, Eq. 9, r = {r:g}", gid="linear_numerical", clip_on=False)
+    eq13 = math.degrees(formulas.perturbation_optimum_angle(alpha, r))
+    model = LinearAero(alpha=alpha, beta=beta)
+    message = ""
+    try:
+        opt = optimum_angle(model)
+    except ProjlibError as exc:
+        opt, message = None, str(exc)
+    ax_o.axvline(alpha, color="0.6", lw=0.8, ls=":")
+    ax_o.plot([alpha], [eq13], "o", ms=8, color=PALETTE[0], gid="current_eq13", zorder=5)
+    if opt is not None:
+        ax_o.plot([alpha], [opt.theta_deg], "D", ms=9, color=PALETTE[1], mec="k",
+                  gid="current_numerical", zorder=5)
+    ax_o.set_xlim(0, 1)
+    ax_o.set_ylim(min(0.0, np.nanmin(num) - 2, eq13 - 2), 46.5)
+    ax_o.set_xlabel(r"drag $\varepsilon_D$ ($=\alpha$); lift $\beta = r\,\alpha$")
+    ax_o.set_ylabel(THETA_OPT_LABEL)
+    ax_o.legend(fontsize=8, loc="lower left")
+    ax_o.grid(alpha=0.3)
+    ax_o.set_title("optimum angle: Eq. 13 against numerical", fontsize=10)
+    # range against angle at the current point
+    angles = np.linspace(0.0, math.pi / 2, 91)
+    L = range_curve(model, angles, 0.0)
+    ax_r.plot(np.degrees(angles), L, "-", color=PALETTE[2], lw=1.8, label=r"range $L(\theta)$",
+              gid="range")
+    loss = None
+    if opt is not None:
+        ax_r.plot([opt.theta_deg], [opt.range], "D", ms=9, color=PALETTE[1], mec="k",
+                  label=rf"numerical optimum {opt.theta_deg:.2f}{DEG}", gid="optimum", zorder=5)
+        if 0.0 <= eq13 <= 90.0:
+            L13 = flight_range(model, math.radians(eq13))
+            loss = 100.0 * (1.0 - L13 / opt.range)
+            ax_r.plot([eq13], [L13], "o", ms=8, color=PALETTE[0], gid="eq13_point", zorder=5,
+                      label=rf"Eq. 13: {eq13:.2f}{DEG}, loses {_pct(loss)}")
+        else:
+            message = (f"Eq. 13 gives {eq13:.1f} degrees, outside 0-90: the second-order series "
+                       "has broken down here")
+            _message(ax_r, message)
+    else:
+        _message(ax_r, message)
+    ax_r.set_xlim(0, 90)
+    ax_r.set_xticks(range(0, 91, 15))
+    ax_r.set_xlabel(r"launch angle $\theta$ (degrees)")
+    ax_r.set_ylabel(r"range $L$ (units of $q_i^2/g$)")
+    ax_r.legend(fontsize=8, loc="lower center")
+    ax_r.grid(alpha=0.3)
+    ax_r.set_title(f"range at α = {alpha:g}, β = {beta:.3g}", fontsize=10)
+    _fig_title(fig, f"Drag and lift, α = {alpha:g}, r = {r:g}: Eq. 13 gives "
+                    rf"{eq13:.2f}{DEG}" + (rf", the numerical optimum is {opt.theta_deg:.2f}{DEG}"
+                                           if opt is not None else ""))
+    return {"alpha": float(alpha), "r": float(r), "beta": float(beta), "eq13_deg": eq13,
+            "numerical_deg": None if opt is None else opt.theta_deg,
+            "difference_deg": None if opt is None else eq13 - opt.theta_deg,
+            "loss_percent": _f(loss), "message": message}
+
+
+# ---------------------------------------------------------------------------
+# 05 perturbation
+@lru_cache(maxsize=64)
+def _linear_numerical_fine(r):
+    return _linear_numerical(r, step=0.05, top=1.0)
+
+
+def update_perturbation(fig=None, *, order=2, alpha=0.5, r=0.0):
+    """Lesson 05: the perturbation series of theta_opt (derived by projlib.perturbation).
+
+    Left: theta_opt against alpha from the series of orders 0 .. ``order``
+    (the chosen order bold, lower ones faint) and the numerical optimum of
+    Eq. 9 (diamonds).  Right: the error of each order at the current alpha,
+    on a log scale.  The first use of an order derives its series with sympy
+    (a fraction of a second); later ones are cached.
+
+    Returns
+    -------
+    dict
+        order, alpha, r, series_deg, numerical_deg, error_deg (series minus
+        numerical), errors_deg ({order: error}), message.
+    """
+    from . import perturbation          # imports sympy: only when this explorer is used
+    fig, (ax_o, ax_e) = _two_axes(fig, "perturbation", ratios=(1.3, 1.0))
+    order = int(order)
+    a = np.linspace(0.0, 1.0, 101)
+    for k in range(order + 1):
+        y = np.degrees([perturbation.optimum_angle(x, r, order=k) for x in a])
+        chosen = k == order
+        ax_o.plot(a, y, "-", color=PALETTE[0] if chosen else "0.55",
+                  lw=2.0 if chosen else 0.9, alpha=1.0 if chosen else 0.25 + 0.5 * k / (order + 1),
+                  label=f"series, order {k}" if chosen else None, gid=f"series_{k}", zorder=3)
+    ax_o.plot([], [], "-", color="0.6", lw=0.9, label="lower orders")
+    pts, num = _linear_numerical_fine(round(float(r), 10))
+    ax_o.plot(pts, num, "D", mfc="none", color=PALETTE[1], mec=PALETTE[1], ms=5.5, ls="none",
+              clip_on=False,
+              label="numerical, Eq. 9", gid="linear_numerical", zorder=4)
+    message = ""
+    try:
+        numerical = optimum_angle(LinearAero(alpha=alpha, beta=r * alpha)).theta_deg
+    except ProjlibError as exc:
+        numerical, message = None, str(exc)
+    series = math.degrees(perturbation.optimum_angle(alpha, r, order=order))
+    ax_o.axvline(alpha, color="0.6", lw=0.8, ls=":")
+    ax_o.plot([alpha], [series], "o", ms=8, color=PALETTE[0], zorder=5, gid="current_series")
+    finite = num[np.isfinite(num)]
+    low = min(float(finite.min()) if finite.size else 0.0, series) - 3.0
+    ax_o.set_ylim(max(low, -10.0), 47)
+    ax_o.set_xlim(0, 1)
+    ax_o.set_xlabel(r"drag $\alpha$; lift $\beta = r\,\alpha$")
+    ax_o.set_ylabel(THETA_OPT_LABEL)
+    ax_o.legend(fontsize=8, loc="lower left")
+    ax_o.grid(alpha=0.3)
+    ax_o.set_title(f"{T_OPT} series in α, r = {r:g}", fontsize=10)
+    errors = {}
+    if numerical is not None:
+        for k in range(order + 1):
+            errors[k] = math.degrees(perturbation.optimum_angle(alpha, r, order=k)) - numerical
+        ks = np.array(list(errors))
+        err = np.abs(np.array(list(errors.values())))
+        err_plot = np.maximum(err, 1e-12)
+        ax_e.semilogy(ks, err_plot, "o-", color=PALETTE[0], lw=1.2, ms=6, gid="errors")
+        ax_e.semilogy([order], [err_plot[-1]], "o", ms=11, mfc="none", mec="k", mew=1.5)
+        ax_e.set_xlim(-0.5, max(order, 1) + 0.5)
+        ax_e.set_xticks(range(0, max(order, 1) + 1))
+        ax_e.set_ylim(min(1e-6, err_plot.min() / 3), max(1e2, err_plot.max() * 3))
+    else:
+        _message(ax_e, message)
+    ax_e.set_xlabel("order of the series")
+    ax_e.set_ylabel(r"|series $-$ numerical| (degrees)")
+    ax_e.grid(alpha=0.3, which="both")
+    ax_e.set_title(f"error at α = {alpha:g}", fontsize=10)
+    _fig_title(fig, f"Perturbation series, order {order}, α = {alpha:g}, r = {r:g}: "
+                    rf"{series:.3f}{DEG}"
+               + (rf" vs numerical {numerical:.3f}{DEG}" if numerical is not None else ""))
+    return {"order": order, "alpha": float(alpha), "r": float(r), "series_deg": series,
+            "numerical_deg": numerical,
+            "error_deg": None if numerical is None else series - numerical,
+            "errors_deg": errors, "message": message}
+
+
+# ---------------------------------------------------------------------------
+# 06 run-up
+_RUNUP_GAMMA_MAX = 3.0
+SHOT_PUT_GAMMA = (0.4, 0.8)      # the paper's Sec. 4
+LONG_JUMP_GAMMA = (1.4, 1.8)
+
+
+@lru_cache(maxsize=64)
+def _runup_curves(zeta):
+    g = np.linspace(0.0, _RUNUP_GAMMA_MAX, 151)
+    opts = [runup.optimum(float(x), zeta) for x in g]
+    return g, np.array([o.psi_deg for o in opts]), np.array([o.theta_deg for o in opts])
+
+
+def update_runup(fig=None, *, gamma=0.6, zeta=-0.3):
+    """Lesson 06: the extended projection model (Eqs. 17-21, vacuum flight).
+
+    Left: the velocity triangle at the optimum projection angle.  Right:
+    psi_opt (broken) and theta_opt (solid) against gamma for this zeta, the
+    current point marked, with the paper's shot-put and long-jump ranges of
+    gamma shaded.
+
+    Returns
+    -------
+    dict
+        gamma, zeta, psi_deg, theta_deg, speed (q_i in units of w), range,
+        flight_time, method, message.
+    """
+    fig, (ax_v, ax_g) = _two_axes(fig, "runup", ratios=(1.15, 1.0))
+    opt = runup.optimum(gamma, round(float(zeta), 12))
+    tri = draw_velocity_triangle(ax_v, gamma, opt.psi, fontsize=12)
+    ax_v.set_aspect("equal")
+    ax_v.set_xlim(-0.15, max(tri["u"], gamma + 1.15) + 0.15)
+    ax_v.set_ylim(-0.25, 1.15)
+    ax_v.set_axis_off()
+    ax_v.set_title(f"velocity triangle at the optimum: ψ = {opt.psi_deg:.1f}{DEG}, "
+                   f"θ = {opt.theta_deg:.1f}{DEG}, qᵢ = {opt.speed:.3f} w",
+                   fontsize=9.5)
+    g, psi, theta = _runup_curves(round(float(zeta), 12))
+    for (lo, hi), name in ((SHOT_PUT_GAMMA, "shot put"), (LONG_JUMP_GAMMA, "long jump")):
+        ax_g.axvspan(lo, hi, color="0.92", zorder=0)
+        ax_g.text(0.5 * (lo + hi), 88, name, ha="center", va="top", fontsize=8, color="0.35")
+    ax_g.plot(g, psi, "--", color=PALETTE[0], lw=1.8, label=r"$\psi_{\mathrm{opt}}$ (projection)",
+              gid="psi")
+    ax_g.plot(g, theta, "-", color=PALETTE[1], lw=1.8, label=r"$\theta_{\mathrm{opt}}$ (initial)",
+              gid="theta")
+    ax_g.plot([gamma], [opt.psi_deg], "o", ms=9, color=PALETTE[0], mec="k", zorder=5,
+              gid="current_psi")
+    ax_g.plot([gamma], [opt.theta_deg], "o", ms=9, color=PALETTE[1], mec="k", zorder=5,
+              gid="current_theta")
+    ax_g.axvline(gamma, color="0.6", lw=0.8, ls=":")
+    ax_g.set_xlim(0, _RUNUP_GAMMA_MAX)
+    ax_g.set_ylim(0, 90)
+    ax_g.set_yticks(range(0, 91, 15))
+    ax_g.set_xlabel(r"speed ratio $\gamma = V/w$")
+    ax_g.set_ylabel("optimum angle (degrees)")
+    ax_g.legend(fontsize=8, loc="center right")
+    ax_g.grid(alpha=0.3)
+    ax_g.set_title(f"optimum angles against run-up, ζ = {zeta:g} (units of w²/g)",
+                   fontsize=9.5)
+    _fig_title(fig, f"Run-up γ = {gamma:g}, ζ = {zeta:g}: project at "
+                    f"ψ = {opt.psi_deg:.1f}{DEG}, leaving at θ = "
+                    rf"{opt.theta_deg:.1f}{DEG}")
+    return {"gamma": float(gamma), "zeta": float(zeta), "psi_deg": opt.psi_deg,
+            "theta_deg": opt.theta_deg, "speed": opt.speed, "range": opt.range,
+            "flight_time": opt.flight_time, "method": opt.method, "message": ""}
+
+
+#: explorer name -> its update function.
+UPDATES = {"vacuum": update_vacuum, "drag": update_drag, "lift": update_lift,
+           "combined": update_combined, "perturbation": update_perturbation,
+           "runup": update_runup}
+
+#: explorer name -> (key, label, format) of the numbers printed under the picture.
+_SUMMARY = {
+    "vacuum": [("theta_opt_deg", "θ_opt (Eq. 10)", "{:.2f}°"), ("range", "range at θ", "{:.4f}"),
+               ("max_range", "max range", "{:.4f}"), ("loss_percent", "lost", "{:.2f} %"),
+               ("flight_time", "flight time at θ", "{:.4f}")],
+    "drag": [("theta_opt_deg", "θ_opt", "{:.2f}°"), ("range", "max range", "{:.4f}"),
+             ("flight_time", "flight time", "{:.4f}"),
+             ("vacuum_loss_percent", "range lost to drag", "{:.1f} %"),
+             ("eq13_deg", "Eq. 13", "{:.2f}°"), ("cohen_deg", "Eq. 14 (Cohen)", "{:.2f}°")],
+    "lift": [("theta_opt_deg", "θ_opt (Eq. 16)", "{:.2f}°"), ("range_opt", "max range", "{:.4f}"),
+             ("eq13_deg", "Eq. 13 (α = 0)", "{:.2f}°")],
+    "combined": [("eq13_deg", "Eq. 13", "{:.2f}°"), ("numerical_deg", "numerical", "{:.2f}°"),
+                 ("difference_deg", "difference", "{:+.2f}°"),
+                 ("loss_percent", "range lost at Eq. 13's angle", "{:.3f} %")],
+    "perturbation": [("series_deg", "series", "{:.4f}°"),
+                     ("numerical_deg", "numerical", "{:.4f}°"),
+                     ("error_deg", "error", "{:+.2e}°")],
+    "runup": [("psi_deg", "ψ_opt", "{:.2f}°"), ("theta_deg", "θ_opt", "{:.2f}°"),
+              ("speed", "q_i", "{:.4f} w"), ("range", "range", "{:.4f} w²/g"),
+              ("flight_time", "flight time", "{:.4f} w/g")],
+}
+
+
+def summary_text(name, summary):
+    """The numbers of an update, as one line of text (what the explorer prints)."""
+    parts = []
+    for key, label, fmt in _SUMMARY[name]:
+        v = summary.get(key)
+        parts.append(f"{label}: " + ("—" if v is None else fmt.format(v)))
+    if name == "lift":
+        loss = summary["loss_percent"]
+        parts.append("lost at " + ", ".join(
+            f"{d:+g}°: " + ("—" if loss[d] is None else f"{loss[d]:.2g} %") for d in loss))
+        if summary["looping_deg"]:
+            parts.append("loops: " + ", ".join(f"{a:.0f}°" for a in summary["looping_deg"]))
+    if summary.get("message"):
+        parts.append("⚠ " + summary["message"])
+    return " · ".join(parts)
+
+
+class Explorer(widgets.VBox):
+    """An explorer: controls, the picture and its numbers, in a VBox.
+
+    Attributes
+    ----------
+    name : str
+        Which explorer (a key of :data:`CONTROLS`).
+    controls : dict
+        Control name -> ipywidgets control.
+    figure : matplotlib.figure.Figure
+        The figure the update function draws into.
+    image : ipywidgets.Image
+        The rendered picture (PNG).
+    text : ipywidgets.HTML
+        The numbers shown.
+    result : dict
+        What the last update returned.
+    """
+
+    def __init__(self, name):
+        self.name = name
+        self.update_function = UPDATES[name]
+        self.figure = new_figure(name)
+        self.controls = {c.name: c.widget() for c in CONTROLS[name]}
+        width = int(_FIGSIZES[name][0] * WIDGET_DPI)
+        self.image = widgets.Image(format="png", layout=widgets.Layout(
+            width="100%", max_width=f"{width}px", height="auto"))
+        self.text = widgets.HTML()
+        self.result = {}
+        rows = list(self.controls.values())
+        box = widgets.HBox(rows, layout=widgets.Layout(flex_flow="row wrap"))
+        super().__init__([box, self.image, self.text])
+        self.refresh()
+        for w in rows:
+            w.observe(self._on_change, names="value")
+
+    def values(self):
+        """The current control values, as the update function's keyword arguments."""
+        return {k: w.value for k, w in self.controls.items()}
+
+    def refresh(self):
+        """Recompute and redraw for the current control values; returns the summary."""
+        try:
+            self.result = self.update_function(self.figure, **self.values())
+        except ProjlibError as exc:      # unexpected: show it rather than a stale picture
+            self.figure.clear()
+            _message(self.figure.add_subplot(), f"{type(exc).__name__}: {exc}")
+            self.result = {"message": str(exc)}
+        self.image.value = render_png(self.figure)
+        alt = getattr(self.figure, "_projlib_alt", "")
+        self.image.tooltip = alt.replace("$", "")
+        try:
+            line = summary_text(self.name, self.result)
+        except (KeyError, TypeError, ValueError):
+            line = self.result.get("message", "")
+        self.text.value = f"<div style='font-size:0.95em; line-height:1.5'>{_html(line)}</div>"
+        return self.result
+
+    def _on_change(self, change):
+        self.refresh()
+
+
+def _html(text):
+    return (text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;"))
+
+
+def vacuum_explorer():
+    """Lesson 01: launch angle and landing height; the Eq. 10 optimum marked."""
+    return Explorer("vacuum")
+
+
+def drag_explorer():
+    """Lesson 02: drag eps_D and the model (quadratic / linearized); theta_opt(eps_D)."""
+    return Explorer("drag")
+
+
+def lift_explorer():
+    """Lesson 03: lift beta; range against angle, the cost of 2 and 5 degrees off, loops."""
+    return Explorer("lift")
+
+
+def combined_explorer():
+    """Lesson 04: drag alpha and lift-to-drag r; Eq. 13 against the numerical optimum."""
+    return Explorer("combined")
+
+
+def perturbation_explorer():
+    """Lesson 05: the series order, alpha and r; series against the numerical optimum."""
+    return Explorer("perturbation")
+
+
+def runup_explorer():
+    """Lesson 06: run-up gamma and landing height zeta; the velocity triangle and the optimum."""
+    return Explorer("runup")
+
+
+#: explorer name -> builder.
+BUILDERS = {"vacuum": vacuum_explorer, "drag": drag_explorer, "lift": lift_explorer,
+            "combined": combined_explorer, "perturbation": perturbation_explorer,
+            "runup": runup_explorer}

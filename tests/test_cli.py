@@ -1,0 +1,123 @@
+"""The command line: python -m projlib {figures, optimum, presets}."""
+import importlib.util
+import os
+import re
+import subprocess
+import sys
+
+import pytest
+
+import projlib as pl
+from projlib.__main__ import main
+
+
+def run(*args, timeout=120):
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    return subprocess.run([sys.executable, "-m", "projlib", *args], capture_output=True,
+                          text=True, timeout=timeout, env=env)
+
+
+def number(text, key):
+    m = re.search(rf"^{key}\s+(-?[0-9.]+)", text, re.M)
+    assert m, f"no {key!r} line in:\n{text}"
+    return float(m.group(1))
+
+
+def test_help_lists_every_command():
+    out = run("--help")
+    assert out.returncode == 0
+    for command in ("figures", "optimum", "presets"):
+        assert command in out.stdout
+
+
+@pytest.mark.parametrize("command, options", [
+    ("optimum", ("--eps-d", "--eps-l", "--zeta", "--gamma", "--model", "--json")),
+    ("figures", ("--out", "--format", "--dpi")),
+])
+def test_help_of_each_command_explains_every_option(capsys, command, options):
+    with pytest.raises(SystemExit) as exc:
+        main([command, "--help"])
+    assert exc.value.code == 0
+    text = capsys.readouterr().out
+    for opt in options:
+        line = next(ln for ln in text.splitlines() if ln.strip().startswith(opt))
+        assert len(line.split(opt, 1)[1].strip()) > 10 or opt == "--model", line
+
+
+def test_optimum_prints_the_librarys_angle_range_and_flight_time():
+    out = run("optimum", "--eps-d", "0.5", "--eps-l", "0.1", "--zeta", "-0.3")
+    assert out.returncode == 0, out.stderr
+    opt = pl.optimum_angle(pl.QuadraticAero(eps_d=0.5, eps_l=0.1), zeta=-0.3)
+    assert number(out.stdout, "theta_opt") == pytest.approx(opt.theta_deg, abs=1e-6)
+    assert number(out.stdout, "range") == pytest.approx(opt.range, abs=1e-6)
+    assert number(out.stdout, "flight time") == pytest.approx(opt.flight_time, abs=1e-6)
+    assert opt.method in out.stdout
+    assert "psi_opt" not in out.stdout
+
+
+def test_optimum_with_run_up_also_prints_psi(capsys):
+    assert main(["optimum", "--zeta", "-0.3", "--gamma", "0.6"]) == 0
+    text = capsys.readouterr().out
+    opt = pl.optimum_angle(pl.QuadraticAero(), zeta=-0.3, gamma=0.6)
+    assert number(text, "psi_opt") == pytest.approx(opt.psi_deg, abs=1e-6)
+    assert number(text, "theta_opt") == pytest.approx(opt.theta_deg, abs=1e-6)
+    # no air: the paper's Eqs. 19-21
+    assert number(text, "theta_opt") == pytest.approx(pl.runup.optimum(0.6, -0.3).theta_deg,
+                                                      abs=1e-6)
+
+
+def test_optimum_linear_model_uses_alpha_eps_d_and_beta_eps_l(capsys):
+    assert main(["optimum", "--eps-d", "0.3", "--eps-l", "0.3", "--model", "linear"]) == 0
+    text = capsys.readouterr().out
+    opt = pl.optimum_angle(pl.LinearAero(alpha=0.3, beta=0.3))
+    assert number(text, "theta_opt") == pytest.approx(opt.theta_deg, abs=1e-6)
+
+
+def test_optimum_json_carries_full_precision(capsys):
+    import json
+    assert main(["optimum", "--eps-d", "0.5", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["theta_opt_deg"] == pl.optimum_angle(pl.QuadraticAero(eps_d=0.5)).theta_deg
+
+
+@pytest.mark.parametrize("args", [
+    ["optimum", "--eps-d", "-1"],
+    ["optimum", "--eps-d", "abc"],
+    ["optimum", "--eps-l", "nan"],
+    ["optimum", "--zeta", "0.7"],
+    ["optimum", "--gamma", "-0.5"],
+    ["optimum", "--model", "cubic"],
+    ["optimum", "--eps-l", "2", "--zeta", "-1"],      # strong lift: no landing
+    ["bogus"],
+    [],
+])
+def test_bad_values_give_one_line_and_exit_code_2(capsys, args):
+    with pytest.raises(SystemExit) as exc:
+        main(args)
+    assert exc.value.code == 2
+    captured = capsys.readouterr()
+    lines = captured.err.splitlines()
+    assert len(lines) == 1 and lines[0].startswith("projlib: error: "), captured.err
+    assert captured.out == ""
+
+
+def test_bad_value_exits_2_from_the_shell_too():
+    out = run("optimum", "--eps-d", "-1")
+    assert out.returncode == 2
+    assert out.stderr.strip() == "projlib: error: eps_d must be in [0, 1000], got -1"
+
+
+def test_figures_writes_png_and_svg(tmp_path):
+    out = run("figures", "--out", str(tmp_path / "figs"), "--dpi", "50")
+    assert out.returncode == 0, out.stderr
+    names = sorted(p.name for p in (tmp_path / "figs").iterdir())
+    assert names == sorted(f"figure{k}.{e}" for k in range(1, 6) for e in ("png", "svg"))
+
+
+def test_presets_says_they_come_with_the_si_layer(capsys):
+    assert main(["presets"]) == 0
+    text = capsys.readouterr().out
+    if importlib.util.find_spec("projlib.sports") is None:
+        assert text.strip() == "no presets yet: they come with the SI layer (projlib.sports)"
+    else:
+        assert text.strip()

@@ -1,0 +1,175 @@
+"""projlib.widgets: each explorer's update at every control's minimum, maximum and default,
+and the builders (no browser needed)."""
+import math
+import numbers
+
+import numpy as np
+import pytest
+
+import projlib as pl
+from projlib import formulas, runup
+
+W = pytest.importorskip("projlib.widgets")
+
+
+def cases():
+    for name, controls in W.CONTROLS.items():
+        for control in controls:
+            for which, value in zip(("min", "max", "default"), control.test_values):
+                yield pytest.param(name, control.name, value, id=f"{name}-{control.name}-{which}")
+
+
+def state(name, **changes):
+    values = {c.name: c.default for c in W.CONTROLS[name]}
+    values.update(changes)
+    return values
+
+
+@pytest.fixture(scope="module")
+def figures():
+    return {name: W.new_figure(name) for name in W.CONTROLS}
+
+
+def assert_no_silent_nan(summary):
+    for key, value in summary.items():
+        if isinstance(value, numbers.Real) and not isinstance(value, bool):
+            assert math.isfinite(value), f"{key} = {value}"
+        if value is None:
+            assert summary["message"], f"{key} is missing but no message says why"
+
+
+@pytest.mark.parametrize("name, control, value", list(cases()))
+def test_update_at_each_controls_min_max_and_default(figures, name, control, value):
+    fig = figures[name]
+    summary = W.UPDATES[name](fig, **state(name, **{control: value}))
+    assert isinstance(summary, dict) and "message" in summary
+    assert_no_silent_nan(summary)
+    assert len(fig.axes) == 2
+    assert all(ax.lines or ax.patches or ax.texts for ax in fig.axes)
+    assert W.summary_text(name, summary)
+
+
+def test_defaults_give_a_picture_without_a_message():
+    for name in W.CONTROLS:
+        summary = W.UPDATES[name](None, **state(name))
+        assert summary["message"] == "", (name, summary["message"])
+
+
+def gid_line(fig, gid):
+    return next(ln for ax in fig.axes for ln in ax.lines if ln.get_gid() == gid)
+
+
+def test_vacuum_update_marks_the_eq10_optimum():
+    fig = W.new_figure("vacuum")
+    s = W.update_vacuum(fig, theta_deg=30.0, zeta=-0.3)
+    assert s["theta_opt_deg"] == math.degrees(formulas.vacuum_optimum_angle(-0.3))
+    assert s["range"] == pytest.approx(formulas.vacuum_range(math.radians(30), -0.3), rel=1e-12)
+    assert gid_line(fig, "optimum").get_xdata()[0] == s["theta_opt_deg"]
+
+
+def test_vacuum_update_explains_a_launch_that_cannot_reach_zeta():
+    s = W.update_vacuum(None, theta_deg=10.0, zeta=0.4)
+    assert s["range"] is None and "zeta" in s["message"]
+
+
+def test_drag_update_moves_the_current_point_along_the_chosen_model():
+    fig = W.new_figure("drag")
+    for model, cls in (("quadratic", pl.QuadraticAero), ("linear", pl.LinearAero)):
+        s = W.update_drag(fig, eps_d=0.75, model=model)
+        expected = pl.optimum_angle(cls(0.75)).theta_deg
+        assert s["theta_opt_deg"] == pytest.approx(expected, abs=1e-9)
+        current = gid_line(fig, "current")
+        assert (current.get_xdata()[0], current.get_ydata()[0]) == (0.75, s["theta_opt_deg"])
+        assert s["cohen_deg"] == math.degrees(formulas.cohen_angle(0.75))
+
+
+def test_lift_update_uses_eq16_and_reports_the_flat_maximum():
+    s = W.update_lift(None, beta=0.4)
+    assert s["theta_opt_deg"] == math.degrees(formulas.lift_only_optimum_angle(0.4))
+    t = s["theta_opt_deg"]
+    for d, loss in s["loss_percent"].items():
+        L = pl.flight_range(pl.LinearAero(beta=0.4), math.radians(t + d))
+        assert loss == pytest.approx(100 * (1 - L / s["range_opt"]), abs=1e-9)
+        assert 0 < loss < (1.0 if abs(d) == 2 else 5.0)
+
+
+def test_lift_update_shows_looping_flights_for_strong_lift():
+    s = W.update_lift(None, beta=1.5)
+    assert s["theta_opt_deg"] == 0.0
+    assert 85.0 in s["looping_deg"]
+    assert s["loss_percent"][-2.0] is None                 # below 0 degrees: not a launch
+
+
+def test_combined_update_compares_eq13_with_the_numerical_optimum():
+    s = W.update_combined(None, alpha=0.4, r=0.5)
+    assert s["eq13_deg"] == math.degrees(formulas.perturbation_optimum_angle(0.4, 0.5))
+    num = pl.optimum_angle(pl.LinearAero(alpha=0.4, beta=0.2)).theta_deg
+    assert s["numerical_deg"] == pytest.approx(num, abs=1e-9)
+    assert s["difference_deg"] == pytest.approx(s["eq13_deg"] - num, abs=1e-9)
+    assert 0 <= s["loss_percent"] < 0.1
+
+
+def test_perturbation_update_equals_the_derived_series():
+    from projlib import perturbation
+    s = W.update_perturbation(None, order=3, alpha=0.4, r=0.5)
+    assert s["series_deg"] == math.degrees(perturbation.optimum_angle(0.4, 0.5, order=3))
+    assert sorted(s["errors_deg"]) == [0, 1, 2, 3]
+    # the second order is the paper's Eq. 13
+    eq13 = math.degrees(formulas.perturbation_optimum_angle(0.4, 0.5))
+    assert s["errors_deg"][2] + s["numerical_deg"] == pytest.approx(eq13, abs=1e-9)
+
+
+def test_runup_update_equals_runup_optimum():
+    fig = W.new_figure("runup")
+    s = W.update_runup(fig, gamma=1.6, zeta=-0.3)
+    opt = runup.optimum(1.6, -0.3)
+    assert (s["psi_deg"], s["theta_deg"], s["speed"]) == (opt.psi_deg, opt.theta_deg, opt.speed)
+    assert gid_line(fig, "current_theta").get_ydata()[0] == opt.theta_deg
+
+
+@pytest.fixture(scope="module")
+def explorers():
+    return {name: build() for name, build in W.BUILDERS.items()}
+
+
+@pytest.mark.parametrize("name", list(W.BUILDERS))
+def test_builder_returns_a_vbox_with_a_picture_before_any_interaction(explorers, name):
+    import ipywidgets as widgets
+    ex = explorers[name]
+    assert isinstance(ex, widgets.VBox)
+    assert ex.image.value[:8] == b"\x89PNG\r\n\x1a\n"
+    assert ex.result["message"] == ""
+    assert ex.text.value and "⚠" not in ex.text.value
+    assert set(ex.controls) == {c.name for c in W.CONTROLS[name]}
+    for c in W.CONTROLS[name]:
+        w = ex.controls[c.name]
+        assert w.value == c.default
+        if c.kind != "toggle":
+            assert (w.min, w.max) == (c.min, c.max) and w.continuous_update is False
+    assert ex.image.tooltip                                    # the picture's alt text
+
+
+def test_moving_a_slider_redraws_the_explorer(explorers):
+    ex = explorers["runup"]
+    before = ex.image.value
+    ex.controls["gamma"].value = 1.6
+    assert ex.result["theta_deg"] == runup.optimum(1.6, -0.3).theta_deg
+    assert ex.image.value != before
+    assert f"{ex.result['theta_deg']:.2f}" in ex.text.value
+    ex.controls["gamma"].value = 0.6
+
+
+def test_explorer_values_are_the_update_keywords(explorers):
+    ex = explorers["drag"]
+    assert ex.values() == {"eps_d": 0.5, "model": "quadratic"}
+    ex.controls["model"].value = "linear"
+    assert ex.result["theta_opt_deg"] == pytest.approx(
+        pl.optimum_angle(pl.LinearAero(0.5)).theta_deg, abs=1e-9)
+    ex.controls["model"].value = "quadratic"
+
+
+def test_slider_ranges_suit_students():
+    lim = {(n, c.name): (c.min, c.max) for n, cs in W.CONTROLS.items() for c in cs}
+    assert lim[("vacuum", "zeta")] == (-1.0, 0.4) and lim[("runup", "gamma")] == (0.0, 3.0)
+    assert lim[("drag", "eps_d")][1] == 2.0 and lim[("lift", "beta")][1] == 2.0
+    assert np.all([c.kind in ("float", "int", "toggle") for cs in W.CONTROLS.values() for c in cs])
