@@ -396,7 +396,7 @@ def _result(prob, p, method):
             f"the range is not smooth near {math.degrees(p):.6g} deg and no stationary "
             "point, edge or boundary explains its maximum there")
     w0, _ = prob.velocity(p)
-    theta = math.atan2(w0.imag, w0.real)
+    theta = p if prob.gamma == 0.0 else math.atan2(w0.imag, w0.real)
     return Optimum(theta=theta, theta_deg=math.degrees(theta), range=float(res.x),
                    flight_time=float(res.T), psi=p, psi_deg=math.degrees(p),
                    speed=abs(w0), slope=float(res.slope) if res.v else math.nan,

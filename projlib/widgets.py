@@ -715,6 +715,8 @@ def summary_text(name, summary):
             f"{d:+g}°: " + ("—" if loss[d] is None else f"{loss[d]:.2g} %") for d in loss))
         if summary["looping_deg"]:
             parts.append("loops: " + ", ".join(f"{a:.0f}°" for a in summary["looping_deg"]))
+    if summary.get("note"):
+        parts.append(summary["note"])
     if summary.get("message"):
         parts.append("⚠ " + summary["message"])
     return " · ".join(parts)

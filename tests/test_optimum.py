@@ -219,3 +219,52 @@ def test_strong_lift_with_low_landing_reports_no_finite_optimum_or_a_value():
         assert "zeta" in str(exc)
     else:
         assert math.isfinite(opt.range)
+
+
+# --- strong lift: looping flights, jumps and edges ------------------------------------
+def grid_best(model, zeta, n):
+    best = -math.inf
+    for k in range(n + 1):
+        try:
+            best = max(best, pl.flight_range(model, (math.pi / 2) * k / n, zeta))
+        except NoLandingError:
+            pass
+    return best
+
+
+@pytest.mark.parametrize("model,zeta,n", [
+    (pl.LinearAero(0.0, 0.95), -1.0, 400), (pl.LinearAero(0.05, 3.0), -1.0, 400),
+    (pl.LinearAero(0.3, 1.5), -0.5, 400), (pl.LinearAero(0.0, 2.0), -0.2, 400),
+    (pl.QuadraticAero(0.3, 2.0), -0.2, 90), (pl.QuadraticAero(0.0, 0.63), -0.7, 90),
+    (pl.QuadraticAero(1.0, 2.0), -1.0, 60)], ids=str)
+def test_optimum_beats_every_angle_of_a_fine_grid_even_for_looping_flights(model, zeta, n):
+    opt = pl.optimum_angle(model, zeta)
+    assert opt.range >= grid_best(model, zeta, n) - 1e-9
+    assert opt.range == pytest.approx(pl.flight_range(model, opt.theta, zeta), rel=1e-6)
+
+
+def test_lift_alone_with_low_landing_peaks_where_the_flight_just_touches_zeta():
+    # below this angle the looping flight never comes down to zeta (its dips are
+    # all equally deep without drag); the longest flight is the one that touches
+    opt = pl.optimum_angle(pl.QuadraticAero(0.0, 0.63), -0.7)
+    assert opt.method.startswith("edge: the flight just touches")
+    assert opt.theta == pytest.approx(0.20823, abs=2e-5)
+    assert opt.range == pytest.approx(3.907, abs=2e-3)
+    with pytest.raises(NoLandingError):
+        pl.flight_range(pl.QuadraticAero(0.0, 0.63), opt.theta - 1e-6, -0.7)
+
+
+def test_range_jump_between_dips_is_reported_as_the_edge_of_a_jump():
+    m, z = pl.QuadraticAero(0.3, 2.0), -0.2
+    opt = pl.optimum_angle(m, z)
+    assert opt.method.startswith("edge of a jump")
+    # a little further on, the landing moves to an earlier dip: the range drops
+    left, right = (pl.flight_range(m, opt.theta + d, z) for d in (-1e-4, 1e-4))
+    assert max(left, right) < opt.range + 1e-9
+    assert abs(left - right) > 0.5
+
+
+def test_weak_drag_with_strong_lift_loops_too_often_to_certify_an_optimum():
+    from projlib.errors import ConvergenceError
+    with pytest.raises(ConvergenceError, match="loop more than"):
+        pl.optimum_angle(pl.QuadraticAero(0.05, 3.0), -1.0)

@@ -173,3 +173,12 @@ def test_slider_ranges_suit_students():
     assert lim[("vacuum", "zeta")] == (-1.0, 0.4) and lim[("runup", "gamma")] == (0.0, 3.0)
     assert lim[("drag", "eps_d")][1] == 2.0 and lim[("lift", "beta")][1] == 2.0
     assert np.all([c.kind in ("float", "int", "toggle") for cs in W.CONTROLS.values() for c in cs])
+
+
+def test_lift_update_at_beta_1_draws_the_limit_flight_and_says_why():
+    fig = W.new_figure("lift")
+    s = W.update_lift(fig, beta=1.0)
+    assert s["message"] == "" and "limit" in s["note"]
+    assert s["range_opt"] == pytest.approx(math.pi, rel=1e-12)
+    best = gid_line(fig, "optimum_flight")
+    assert best.get_xdata()[-1] == pytest.approx(math.pi, rel=1e-3)
