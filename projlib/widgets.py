@@ -347,7 +347,7 @@ def update_drag(fig=None, *, eps_d=0.5, model="quadratic"):
 LIFT_ANGLES_DEG = (30.0, 60.0, 85.0)
 LOSS_OFFSETS_DEG = (-5.0, -2.0, 2.0, 5.0)
 #: Angle at which the limiting optimum flight (theta -> 0 at beta = 1) is drawn, degrees.
-LIFT_LIMIT_DEG = 0.5
+LIFT_LIMIT_DEG = 0.05
 
 
 def update_lift(fig=None, *, beta=0.5):

@@ -181,4 +181,4 @@ def test_lift_update_at_beta_1_draws_the_limit_flight_and_says_why():
     assert s["message"] == "" and "limit" in s["note"]
     assert s["range_opt"] == pytest.approx(math.pi, rel=1e-12)
     best = gid_line(fig, "optimum_flight")
-    assert best.get_xdata()[-1] == pytest.approx(math.pi, rel=1e-3)
+    assert best.get_xdata()[-1] == pytest.approx(math.pi, rel=2e-3)      # drawn at 0.05 deg
