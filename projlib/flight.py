@@ -21,6 +21,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
+from . import _quadratic as _q
 from ._validate import check_angle, check_real
 from .errors import ConvergenceError, NoLandingError, ParameterError
 from .models import LinearAero, QuadraticAero, Vacuum
@@ -417,25 +418,7 @@ def _land_linear(alpha, beta, w0, zeta, dw0=None):
 
 # --------------------------------------------------------------------------
 # quadratic law, Eq. 4
-def _rhs_quadratic(eps_d, eps_l, with_sens):
-    def rhs(t, s):
-        x, y, u, v = s[0], s[1], s[2], s[3]
-        q = math.sqrt(u * u + v * v)
-        du = -eps_d * q * u - eps_l * q * v
-        dv = -eps_d * q * v + eps_l * q * u - 1.0
-        if not with_sens:
-            return [u, v, du, dv]
-        xs, ys, us, vs = s[4], s[5], s[6], s[7]
-        if q > 0.0:
-            uu, uv, vv = u * u / q, u * v / q, v * v / q
-        else:
-            uu = uv = vv = 0.0
-        a11 = -eps_d * (q + uu) - eps_l * uv
-        a12 = -eps_d * uv - eps_l * (q + vv)
-        a21 = -eps_d * uv + eps_l * (q + uu)
-        a22 = -eps_d * (q + vv) + eps_l * uv
-        return [u, v, du, dv, us, vs, a11 * us + a12 * vs, a21 * us + a22 * vs]
-    return rhs
+_rhs_quadratic = _q.rhs_quadratic
 
 
 def _quadratic_time_bound(model, zeta):
@@ -577,13 +560,39 @@ def _check_status(st):
 
 
 def _land_quadratic(model, w0, zeta, dw0=None):
-    sol = _integrate_quadratic(model, w0, zeta, dw0)
-    s, T, best = sol.s_land, sol.T, sol.apex
+    """Landing under Eq. 4 with the compiled DOP853 (see projlib._quadratic)."""
+    s0 = [0.0, 0.0, w0.real, w0.imag]
+    if dw0 is not None:
+        s0 += [0.0, 0.0, dw0.real, dw0.imag]
+    if (w0.imag == 0.0 and model.eps_d == 0.0
+            and model.eps_l * abs(w0) * w0.real == 1.0):
+        raise NoLandingError(
+            "lift exactly balances gravity at this launch: the projectile flies level "
+            f"forever and never comes down to zeta = {zeta:.6g}")
+    flight = _q.QuadraticFlight(model, s0, RTOL, ATOL)
+    if zeta == 0.0 and w0.imag <= 0.0 and (w0.imag < 0.0 or flight.rhs(0.0, s0)[3] < 0.0):
+        out = {"T": 0.0, "s": s0, "apex": (0.0, 0.0, 0.0), "dips": 0}   # falls at once
+    else:
+        out = _q.land(flight, zeta, _quadratic_time_bound(model, zeta), MAX_LOOPS,
+                      periodic=(model.eps_d == 0.0) if model.eps_l > 0.0 else None,
+                      touch_tol=1e-9 * (1.0 + abs(zeta)))
+    apex = out["apex"]
+    if "never" in out:
+        why = out["never"]
+        if why == "loops":
+            raise TooManyLoopsError(
+                f"the flight loops more than {MAX_LOOPS} times without coming down to "
+                f"zeta = {zeta:.6g}")
+        if why == "periodic":
+            raise _no_landing(zeta, apex[2], ": its loops repeat without reaching it")
+        if why == "apex":
+            raise _no_landing(zeta, apex[2])
+        raise _no_landing(zeta, apex[2], f" within the time limit t = {out['t_end']:.4g}")
+    s = out["s"]
     dx = dy = math.nan
     if dw0 is not None:
-        dx, dy = float(s[4]), float(s[5])
-    return Landing(T, float(s[0]), float(s[2]), float(s[3]), best[0], best[1], best[2],
-                   dx, dy, sol.dips)
+        dx, dy = s[4], s[5]
+    return Landing(out["T"], s[0], s[2], s[3], apex[0], apex[1], apex[2], dx, dy, out["dips"])
 
 
 # --------------------------------------------------------------------------

@@ -722,7 +722,8 @@ def draw_velocity_triangle(ax, gamma, psi, *, labels=True, fontsize=13):
     ax.plot([gamma, gamma + 1.15], [0, 0], ":", color="0.5", lw=1)      # horizontal at V's tip
     ax.plot([0, max(u, gamma) + 0.25], [0, 0], "-", color="0.75", lw=0.8, zorder=0)
     if labels:
-        ax.text(0.5 * gamma, -0.09, r"$V$", color=c_v, fontsize=fontsize, ha="center", va="top")
+        ax.text(0.5 * gamma, -0.09, r"$V$" if gamma > 0 else r"$V = 0$: $q_i = w$", color=c_v,
+                fontsize=fontsize, ha="center" if gamma > 0 else "left", va="top")
         ax.text(gamma + 0.5 * math.cos(psi) + 0.08 * math.sin(psi),
                 0.5 * v - 0.08 * math.cos(psi), r"$w$", color=c_w, fontsize=fontsize,
                 ha="left", va="top")

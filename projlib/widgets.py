@@ -48,6 +48,7 @@ from .plotting import (DEG, T_OPT, LINEAR_COLOUR, OKABE_ITO, PALETTE, QUADRATIC_
 
 __all__ = [
     "Control", "CONTROLS", "UPDATES", "BUILDERS", "Explorer", "new_figure", "render_png",
+    "summary_text",
     "update_vacuum", "update_drag", "update_lift", "update_combined",
     "update_perturbation", "update_runup",
     "vacuum_explorer", "drag_explorer", "lift_explorer", "combined_explorer",
@@ -596,7 +597,7 @@ def update_perturbation(fig=None, *, order=2, alpha=0.5, r=0.0):
         _message(ax_e, message)
     ax_e.set_xlabel("order of the series")
     ax_e.set_ylabel(r"|series $-$ numerical| (degrees)")
-    ax_e.grid(alpha=0.3, which="both")
+    ax_e.grid(alpha=0.3)
     ax_e.set_title(f"error at α = {alpha:g}", fontsize=10)
     _fig_title(fig, f"Perturbation series, order {order}, α = {alpha:g}, r = {r:g}: "
                     rf"{series:.3f}{DEG}"

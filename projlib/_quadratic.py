@@ -1,0 +1,219 @@
+"""Fast landing of the quadratic law (Eq. 4) with the compiled DOP853.
+
+scipy's ``solve_ivp`` spends most of a flight in Python step bookkeeping; the
+Fortran DOP853 behind ``scipy.integrate.ode`` does the same 8th-order steps
+about three times faster.  It has no event location, so this module watches
+every accepted step (``solout``) and brackets the turning points and the
+landing itself, then locates them by Newton's method on re-integrations from
+the step's start: y(T) = zeta with y' = v, or v = 0 with v' from Eq. 4.  Each
+re-integration stops exactly at the requested time, so the landing is as
+accurate as the integration (rtol 1e-12).
+"""
+import math
+
+from scipy.integrate import ode
+
+
+def rhs_quadratic(eps_d, eps_l, with_sens):
+    """Right-hand side of Eq. 4, and of its variational equations if asked.
+
+    State (x, y, u, v) or (x, y, u, v, x_p, y_p, u_p, v_p) with ``_p`` the
+    derivative with respect to a launch parameter p.
+    """
+    def rhs(t, s):
+        if not isinstance(s, list):
+            s = s.tolist()
+        u, v = s[2], s[3]
+        q = math.sqrt(u * u + v * v)
+        du = -eps_d * q * u - eps_l * q * v
+        dv = -eps_d * q * v + eps_l * q * u - 1.0
+        if not with_sens:
+            return [u, v, du, dv]
+        us, vs = s[6], s[7]
+        if q > 0.0:
+            uu, uv, vv = u * u / q, u * v / q, v * v / q
+        else:
+            uu = uv = vv = 0.0
+        a11 = -eps_d * (q + uu) - eps_l * uv
+        a12 = -eps_d * uv - eps_l * (q + vv)
+        a21 = -eps_d * uv + eps_l * (q + uu)
+        a22 = -eps_d * (q + vv) + eps_l * uv
+        return [u, v, du, dv, us, vs, a11 * us + a12 * vs, a21 * us + a22 * vs]
+    return rhs
+
+
+class QuadraticFlight:
+    """One quadratic-law flight, integrated step by step with turning points."""
+
+    def __init__(self, model, s0, rtol, atol):
+        self.rhs = rhs_quadratic(model.eps_d, model.eps_l, len(s0) == 8)
+        self.rtol, self.atol = rtol, atol
+        self.s0 = list(s0)
+        self._main = self._solver()
+        self._aux = self._solver()
+
+    def _solver(self):
+        r = ode(self.rhs)
+        r.set_integrator("dop853", rtol=self.rtol, atol=self.atol, nsteps=200000)
+        return r
+
+    def state_at(self, t_a, s_a, t):
+        """State at time t, integrating afresh from (t_a, s_a)."""
+        if t == t_a:
+            return list(s_a)
+        self._aux.set_initial_value(s_a, t_a)
+        out = self._aux.integrate(t)
+        if not self._aux.successful():
+            from .errors import ConvergenceError
+            raise ConvergenceError(
+                f"the quadratic-law integration failed (DOP853 code {self._aux.get_return_code()})")
+        return out.tolist()
+
+    def steps(self, t_a, s_a, t_end, stop):
+        """Accepted steps from (t_a, s_a): calls stop(t, s) after each, which
+        returns True to end the run; returns the last (t, s)."""
+        last = [t_a, list(s_a)]
+
+        def solout(t, y):
+            s = y.tolist()
+            last[0], last[1] = t, s
+            return -1 if (t > t_a and stop(t, s)) else 0
+
+        r = self._main
+        r.set_initial_value(s_a, t_a)
+        r.set_solout(solout)
+        r.integrate(t_end)
+        return last[0], last[1]
+
+    def estimate(self, t_a, s_a, t_b, s_b, index, target, rate):
+        """Cubic Hermite estimate (no integration) of where s[index] = target."""
+        return _hermite_root(t_a, t_b, s_a[index] - target, s_b[index] - target,
+                             rate(s_a), rate(s_b))
+
+    def locate(self, t_a, s_a, t_b, s_b, index, target, rate):
+        """Time in [t_a, t_b] where s[index] = target, by safeguarded Newton.
+
+        ``rate(s)`` is d s[index]/dt.  Starts from the cubic Hermite estimate.
+        """
+        f_a, f_b = s_a[index] - target, s_b[index] - target
+        d_a, d_b = rate(s_a), rate(s_b)
+        t = _hermite_root(t_a, t_b, f_a, f_b, d_a, d_b)
+        lo, hi, f_lo = t_a, t_b, f_a
+        s = None
+        for _ in range(40):
+            s = self.state_at(t_a, s_a, t)
+            f = s[index] - target
+            if f == 0.0:
+                return t, s
+            if (f > 0.0) == (f_lo > 0.0):
+                lo, f_lo = t, f
+            else:
+                hi = t
+            d = rate(s)
+            t_new = t - f / d if d != 0.0 else 0.5 * (lo + hi)
+            if not lo < t_new < hi:
+                t_new = 0.5 * (lo + hi)
+            if abs(t_new - t) <= 1e-14 * abs(t) or hi - lo <= 1e-14 * abs(hi):
+                # re-integrations agree only to the integration's accuracy:
+                # a Newton step below that is noise
+                return t_new, self.state_at(t_a, s_a, t_new)
+            t = t_new
+        return t, s
+
+
+def _hermite_root(t_a, t_b, f_a, f_b, d_a, d_b):
+    """A root in [t_a, t_b] of the cubic Hermite interpolant of f (a start)."""
+    h = t_b - t_a
+    if h <= 0.0:
+        return t_a
+    lo, hi = 0.0, 1.0
+    ga = f_a
+    for _ in range(60):
+        m = 0.5 * (lo + hi)
+        h00 = 2 * m ** 3 - 3 * m ** 2 + 1
+        h10 = m ** 3 - 2 * m ** 2 + m
+        h01 = -2 * m ** 3 + 3 * m ** 2
+        h11 = m ** 3 - m ** 2
+        g = h00 * f_a + h10 * h * d_a + h01 * f_b + h11 * h * d_b
+        if (g > 0.0) == (ga > 0.0):
+            lo = m
+        else:
+            hi = m
+    return t_a + 0.5 * (lo + hi) * h
+
+
+def land(flight, zeta, t_end, max_loops, periodic, touch_tol):
+    """Follow ``flight`` to its first descent to ``zeta``.
+
+    Returns a dict with T, the state there, the apex (t, x, y) and the number
+    of dips passed, or ``{"never": reason}``.  ``periodic`` (no drag) ends the
+    search at the first dip that stays above zeta: lift does no work, so every
+    later dip is the same.
+    """
+    t_a, s_a = 0.0, flight.s0
+    apex = (0.0, 0.0, 0.0)
+    top_y = 0.0
+    dips = 0
+    rate_y = lambda s: s[3]
+    rate_v = lambda s: flight.rhs(0.0, s)[3]
+    while True:
+        step = {}
+
+        def stop(t, s, step=step):
+            prev = step.get("cur", (t_a, s_a))
+            step["prev"], step["cur"] = prev, (t, s)
+            v_a, v_b = prev[1][3], s[3]
+            g_a, g_b = prev[1][1] - zeta, s[1] - zeta
+            return (v_a > 0.0 >= v_b) or (v_a < 0.0 <= v_b) or (g_a > 0.0 >= g_b)
+
+        t_last, s_last = flight.steps(t_a, s_a, t_end, stop)
+        if "prev" not in step or not stop_hit(step, zeta):
+            return {"never": "time", "apex": apex, "dips": dips, "t_end": t_end}
+        (t_a, s_a), (t_b, s_b) = step["prev"], step["cur"]
+        v_a, v_b = s_a[3], s_b[3]
+        g_a, g_b = s_a[1] - zeta, s_b[1] - zeta
+        if v_a > 0.0 >= v_b:                                    # apex in the step
+            if g_a > 0.0 >= g_b:       # over the top and down through zeta
+                t_v = flight.estimate(t_a, s_a, t_b, s_b, 3, 0.0, rate_v)
+                s_v = None
+            else:
+                t_v, s_v = flight.locate(t_a, s_a, t_b, s_b, 3, 0.0, rate_v)
+            y_v = s_v[1] if s_v is not None else max(s_a[1], s_b[1])
+            top_y = y_v
+            if y_v > apex[2]:
+                apex = (t_v, s_v[0] if s_v else s_a[0], y_v)
+            if g_a > 0.0 >= g_b:
+                return _landed(flight, t_a, s_a, t_b, s_b, zeta, apex, dips, rate_y)
+            if y_v - zeta > 0.0 >= g_b:
+                return _landed(flight, t_v, s_v, t_b, s_b, zeta, apex, dips, rate_y)
+            if top_y < zeta and periodic is None:
+                return {"never": "apex", "apex": apex, "dips": dips}
+        elif v_a < 0.0 <= v_b:                                  # lowest point in the step
+            t_v, s_v = flight.locate(t_a, s_a, t_b, s_b, 3, 0.0, rate_v)
+            if g_a > 0.0 >= s_v[1] - zeta:                      # crossed on the way down
+                return _landed(flight, t_a, s_a, t_v, s_v, zeta, apex, dips, rate_y)
+            if top_y >= zeta and s_v[1] - zeta <= touch_tol:    # touches zeta
+                return {"T": t_v, "s": s_v, "apex": apex, "dips": dips}
+            if top_y >= zeta:
+                dips += 1
+            if periodic:
+                return {"never": "periodic", "apex": apex, "dips": dips}
+            if dips >= max_loops:
+                return {"never": "loops", "apex": apex, "dips": dips}
+        elif g_a > 0.0 >= g_b:
+            return _landed(flight, t_a, s_a, t_b, s_b, zeta, apex, dips, rate_y)
+        t_a, s_a = t_b, s_b
+
+
+def stop_hit(step, zeta):
+    (t_a, s_a), (t_b, s_b) = step["prev"], step["cur"]
+    v_a, v_b = s_a[3], s_b[3]
+    g_a, g_b = s_a[1] - zeta, s_b[1] - zeta
+    return (v_a > 0.0 >= v_b) or (v_a < 0.0 <= v_b) or (g_a > 0.0 >= g_b)
+
+
+def _landed(flight, t_a, s_a, t_b, s_b, zeta, apex, dips, rate_y):
+    if s_b[1] == zeta:
+        return {"T": t_b, "s": s_b, "apex": apex, "dips": dips}
+    T, s = flight.locate(t_a, s_a, t_b, s_b, 1, zeta, rate_y)
+    return {"T": T, "s": s, "apex": apex, "dips": dips}
