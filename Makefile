@@ -53,7 +53,7 @@ figures: $(STAMP)
 	$(BIN)/python -m projlib figures --out figures
 
 bench: $(STAMP)
-	$(BIN)/python benchmarks/run.py
+	$(BIN)/python benchmarks/run.py $(BENCH_ARGS)
 
 clean:
 	rm -rf figures build .pytest_cache .hypothesis

@@ -27,9 +27,10 @@ HALF_PI = 0.5 * math.pi
 #: Number of angles probed for the global maximum when lift can make the range
 #: multimodal or discontinuous.
 SCAN_POINTS = 24
-#: Lift parameter from which the range is scanned for several maxima
-#: (below it the range is smooth and single-peaked).
-SCAN_LIFT = 0.2
+#: Lift parameter from which the range is searched globally at once: with
+#: weaker lift a local search is tried first and checked (measured: it agrees
+#: with the global search wherever it succeeds).
+GLOBAL_LIFT = 0.7
 _XTOL = 1e-15
 
 
@@ -182,7 +183,11 @@ def _solve_stationary(prob, a, b):
 
 
 def _bracket_from_guess(prob, p0, lo, hi):
-    """Expand from p0 to a bracket [a, b] with slope(a) > 0 > slope(b), or a boundary."""
+    """Expand from p0 to a bracket [a, b] with slope(a) > 0 > slope(b), or a boundary.
+
+    Angles whose flight cannot reach zeta (only below the feasible ones, for
+    zeta > 0) count as 'go up': the range rises steeply next to them.
+    """
     step = 0.02
     s0 = prob.slope(p0)
     if s0 == 0.0:
@@ -191,7 +196,14 @@ def _bracket_from_guess(prob, p0, lo, hi):
     a = p0
     while True:
         b = min(max(a + direction * step, lo), hi)
-        sb = prob.slope(b)
+        for _ in range(60):
+            try:
+                sb = prob.slope(b)
+                break
+            except _Infeasible:
+                b = 0.5 * (a + b)
+        else:
+            raise _Infeasible(b)
         if sb == 0.0:
             return b, b
         if (sb > 0.0) != (direction > 0.0):
@@ -232,7 +244,7 @@ def _global_candidates(prob, lo, hi):
     Returns (angle, method, refine) triples; ``refine`` re-locates an edge
     precisely, or is None.
     """
-    n = SCAN_POINTS if _lift(prob.model) < 0.7 else 2 * SCAN_POINTS
+    n = SCAN_POINTS if _lift(prob.model) < GLOBAL_LIFT else 2 * SCAN_POINTS
     ps = [lo + (hi - lo) * k / (n - 1) for k in range(n)]
     lands = [prob.landing(p) for p in ps]
     cands = [(p, "boundary", None) for p, r in ((lo, lands[0]), (hi, lands[-1])) if r is not None]
@@ -261,7 +273,12 @@ def _global_candidates(prob, lo, hi):
             cands.append(edge(pa, pb, same, True, jump))
             cands.append(edge(pa, pb, same, False, jump))
         elif prob.slope(pa) > 0.0 >= prob.slope(pb):
-            cands.append(_stationary_or_jump(prob, pa, pb) + (None,))
+            try:
+                cands.append(_stationary_or_jump(prob, pa, pb) + (None,))
+            except ConvergenceError:
+                # e.g. a flight that lands by touching zeta (v = 0) inside: if
+                # this piece holds the maximum the answer cannot be certified
+                cands += [(pa, "scan point", None), (pb, "scan point", None)]
     return cands
 
 
@@ -345,21 +362,47 @@ def optimum_angle(model, zeta=0.0, gamma=0.0):
         return _result(prob, p, "closed form (Eq. 10)")
     lo = _feasible_low(prob)
     hi = HALF_PI
-    if _lift(model) >= SCAN_LIFT:
-        best = _best_candidate(prob, _global_candidates(prob, lo, hi))
-        if best is None and prob.loop_limited:
-            return _result(prob, lo, "boundary")          # raises the loop-limit error
-        if best is None:
-            raise NoLandingError(f"no launch angle comes back down to zeta = {zeta:.6g}")
-        p, method = best
-        if method == "boundary":
-            method = _classify_point(prob, p, lo, hi, "boundary")
-        return _result(prob, p, method)
-    p0 = min(max(_initial_guess(model, zeta, gamma), lo + 1e-3 * (hi - lo)), hi)
+    if _lift(model) < GLOBAL_LIFT:
+        try:
+            return _local_optimum(prob, lo, hi)
+        except (_Infeasible, ConvergenceError, NoLandingError, _NotSmooth) as exc:
+            if _lift(model) == 0.0:
+                if isinstance(exc, (_Infeasible, _NotSmooth)):
+                    raise ConvergenceError(
+                        f"the optimum-angle search failed near {math.degrees(exc.args[0]):.6g} deg") from None
+                raise
+            # a looping flight met on the way: search the whole interval
+    best = _best_candidate(prob, _global_candidates(prob, lo, hi))
+    if best is None and prob.loop_limited:
+        return _result(prob, lo, "boundary")          # raises the loop-limit error
+    if best is None:
+        raise NoLandingError(f"no launch angle comes back down to zeta = {zeta:.6g}")
+    p, method = best
+    if method == "boundary":
+        method = _classify_point(prob, p, lo, hi, "boundary")
+    return _result(prob, p, method)
+
+
+class _NotSmooth(Exception):
+    """The local search met a flight whose range may not be smooth."""
+
+
+def _local_optimum(prob, lo, hi):
+    """Bracket the root of dL/dp from a first guess and solve it.
+
+    Valid while the range is smooth and single-peaked, which holds without lift
+    and, as measured, for weak lift unless the flight dips before landing.
+    """
+    p0 = min(max(_initial_guess(prob.model, prob.zeta, prob.gamma), lo + 1e-3 * (hi - lo)), hi)
     a, b = _bracket_from_guess(prob, p0, lo, hi)
     if a == b:   # a boundary, or the slope vanished exactly at a probe
-        return _result(prob, a, _classify_point(prob, a, lo, hi, "stationary point"))
-    return _result(prob, _solve_stationary(prob, a, b), "stationary point")
+        p, method = a, _classify_point(prob, a, lo, hi, "stationary point")
+    else:
+        p, method = _solve_stationary(prob, a, b), "stationary point"
+    res = _boundary_value(prob, p)
+    if res is None or res.dips or method.startswith("boundary") and _lift(prob.model) > 0.0:
+        raise _NotSmooth(p)
+    return _result(prob, p, method)
 
 
 def _stationary_or_jump(prob, a, b):

@@ -1,0 +1,528 @@
+"""Benchmark: projlib's optimum_angle against the paper's method and plain scipy.
+
+One run measures, for the fixed cases of ``benchmarks/cases.py`` (quadratic
+law with drag alone, lift alone, both, zeta != 0, run-up with drag;
+linearized model; vacuum run-up), four methods:
+
+* ``projlib``     ``pl.optimum_angle(model, zeta, gamma)``;
+* ``paper``       the paper's method: RK4 with dt = 1e-3 on a 1.8 deg grid
+                  (vectorised numpy, ``baselines.paper_method``);
+* ``ivp default`` solve_ivp (RK45, default tolerances) with a landing event +
+                  minimize_scalar(method="bounded") at its default xatol;
+* ``ivp tight``   the same with DOP853 rtol 1e-12 atol 1e-14 and xatol 1e-10.
+
+For each: the median time per optimum over repeated calls (time.perf_counter;
+repeats chosen so that each method spends about --budget seconds per case,
+after one warm-up call), and the error in degrees against the reference
+(``benchmarks/reference.py``: tightest DOP853 + derivative root, or the
+committed mpmath values; cached in benchmarks/results/reference.json).
+Then: the Figure-1 curve (100 quadratic optima, eps_D in linspace(0.01, 1,
+100), sequential calls), the explorers' update time (projlib.widgets, if
+present), target checks (PASS/MISS), and a scaling study plotted to
+benchmarks/results/scaling.png.  Everything is written to
+benchmarks/results/latest.json.
+
+Run: ``make bench`` or ``.venv/bin/python benchmarks/run.py [--quick] [--no-scaling]``.
+The targets are checked here only, not in the tests; the exit status is 0
+even when a target is missed (a benchmark reports, it does not gate).
+"""
+import argparse
+import datetime
+import json
+import math
+import os
+import platform
+import statistics
+import sys
+import time
+
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+
+import numpy as np          # noqa: E402
+import scipy                # noqa: E402
+
+import projlib as pl        # noqa: E402
+import baselines as B       # noqa: E402
+import reference as R       # noqa: E402
+from cases import CASES     # noqa: E402
+
+RESULTS = os.path.join(HERE, "results")
+LATEST = os.path.join(RESULTS, "latest.json")
+SCALING_PNG = os.path.join(RESULTS, "scaling.png")
+
+METHODS = ("projlib", "paper", "ivp default", "ivp tight")
+
+# targets (from the issue)
+QUAD_ERROR_RAD = 1e-9
+TIGHT_SPEEDUP = 10.0
+LINEAR_SPEEDUP = 100.0
+CURVE_SECONDS = 1.0
+EXPLORER_MS = 50.0
+CURVE_EPS = np.linspace(0.01, 1.0, 100)
+
+
+def run_method(name, case):
+    m, z, g = case["model"], case["zeta"], case["gamma"]
+    if name == "projlib":
+        return pl.optimum_angle(m, zeta=z, gamma=g)
+    if name == "paper":
+        return B.paper_method(m, z, g)
+    if name == "ivp default":
+        return B.straightforward(m, z, g)
+    if name == "ivp tight":
+        return B.straightforward(m, z, g, tight=True)
+    raise KeyError(name)
+
+
+def timed(fn, budget, min_repeats, max_repeats):
+    """(result of the warm-up call, median seconds, repeats, all times)."""
+    t0 = time.perf_counter()
+    result = fn()
+    first = time.perf_counter() - t0
+    n = int(min(max(budget / max(first, 1e-7), min_repeats), max_repeats))
+    times = []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return result, statistics.median(times), n, times
+
+
+# ---------------------------------------------------------------------------
+# the cases
+# ---------------------------------------------------------------------------
+
+def bench_cases(refs, args):
+    rows = []
+    for case in CASES:
+        ref = refs[case["name"]]
+        for name in METHODS:
+            min_rep = 3 if name == "paper" else 5
+            if args.quick:
+                min_rep = 1 if name == "paper" else 2
+            res, med, n, times = timed(lambda: run_method(name, case), args.budget,
+                                       min_rep, args.max_repeats)
+            err = res.theta - ref["theta"]
+            rows.append({
+                "case": case["name"], "family": case["family"], "note": case["note"],
+                "model": repr(case["model"]), "zeta": case["zeta"], "gamma": case["gamma"],
+                "method": name, "median_ms": med * 1e3, "min_ms": min(times) * 1e3,
+                "repeats": n, "theta": res.theta, "psi": res.psi,
+                "error_rad": err, "error_deg": math.degrees(err),
+                "psi_error_rad": res.psi - ref["psi"],
+                "evaluations": int(res.evaluations),
+                "detail": getattr(res, "method", ""),
+            })
+        by = {r["method"]: r for r in rows[-len(METHODS):]}
+        t_pl = by["projlib"]["median_ms"]
+        for r in by.values():
+            r["speedup_of_projlib"] = r["median_ms"] / t_pl
+        print(f"  {case['name']:22s} " + "  ".join(
+            f"{m} {by[m]['median_ms']:8.3f} ms" for m in METHODS), flush=True)
+    return rows
+
+
+def print_table(rows, refs):
+    print()
+    print(f"{'case':22s} {'method':12s} {'median ms':>10s} {'reps':>6s} {'evals':>5s} "
+          f"{'error deg':>10s} {'error rad':>10s} {'x projlib':>10s}")
+    print("-" * 92)
+    last = None
+    for r in rows:
+        if last is not None and r["case"] != last:
+            print()
+        last = r["case"]
+        sp = "" if r["method"] == "projlib" else f"{r['speedup_of_projlib']:9.1f}x"
+        print(f"{r['case']:22s} {r['method']:12s} {r['median_ms']:10.3f} {r['repeats']:6d} "
+              f"{r['evaluations']:5d} {abs(r['error_deg']):10.2e} {abs(r['error_rad']):10.2e} "
+              f"{sp:>10s}")
+    print()
+    print("x projlib = (method's median time) / (projlib's median time): "
+          "> 1 means projlib is faster.")
+    print("Reference per case: " + "; ".join(
+        f"{n}: {'mpmath' if 'mpmath' in r['source'] else 'DOP853 route'}"
+        f" (+-{r['error_estimate']:.0e})" for n, r in refs.items()))
+    checks = [(n, r["own_minus_mpmath_theta"]) for n, r in refs.items()
+              if "own_minus_mpmath_theta" in r]
+    if checks:
+        print("Check of the DOP853 reference route against mpmath: " + ", ".join(
+            f"{n} {d:+.1e} rad" for n, d in checks))
+
+
+def ratios(rows):
+    """Per case: time(baseline) / time(projlib)."""
+    out = {}
+    for r in rows:
+        if r["method"] != "projlib":
+            out.setdefault(r["case"], {})[r["method"]] = r["speedup_of_projlib"]
+    return out
+
+
+def print_ratios(rat):
+    print()
+    print("Speed-up of projlib (baseline time / projlib time):")
+    print(f"  {'case':22s} " + " ".join(f"{m:>12s}" for m in METHODS[1:]))
+    for case, d in rat.items():
+        print(f"  {case:22s} " + " ".join(f"{d[m]:11.1f}x" for m in METHODS[1:]))
+    for m in METHODS[1:]:
+        vals = [d[m] for d in rat.values()]
+        gm = math.exp(sum(math.log(v) for v in vals) / len(vals))
+        print(f"  geometric mean vs {m:12s}: {gm:8.1f}x   (min {min(vals):.1f}x, "
+              f"max {max(vals):.1f}x)")
+
+
+# ---------------------------------------------------------------------------
+# Figure 1 curve, explorers
+# ---------------------------------------------------------------------------
+
+def curve_time(eps_values):
+    t0 = time.perf_counter()
+    for e in eps_values:
+        pl.optimum_angle(pl.QuadraticAero(eps_d=float(e)))
+    return time.perf_counter() - t0
+
+
+def bench_curve(args):
+    reps = 1 if args.quick else 3
+    times = [curve_time(CURVE_EPS) for _ in range(reps)]
+    return {"points": len(CURVE_EPS), "eps_d": [0.01, 1.0], "repeats": reps,
+            "median_s": statistics.median(times), "times_s": times}
+
+
+def _sweep(control, n):
+    if getattr(control, "kind", "float") == "toggle":
+        return [control.options[k % len(control.options)] for k in range(n)]
+    values = []
+    for k in range(n):
+        x = control.min + (control.max - control.min) * k / (n - 1)
+        if control.step:
+            x = control.min + round((x - control.min) / control.step) * control.step
+        values.append(int(round(x)) if control.kind == "int" else round(x, 10))
+    return values
+
+
+def bench_explorers(args):
+    """Median update time of each explorer over sweeps of each of its controls.
+
+    One warm-up call at the defaults first (it fills the explorers' own caches,
+    e.g. the perturbation explorer's sympy series); then each control is swept
+    over n states from its minimum to its maximum, the others at their
+    defaults.  The update alone is timed (physics + drawing commands); the
+    PNG render that follows is timed apart, for information.
+    """
+    try:
+        from projlib import widgets as W
+    except Exception as exc:                     # absent, or ipywidgets missing
+        return {"skipped": f"projlib.widgets not importable: {exc}"}
+    updates = getattr(W, "UPDATES", None)
+    if not updates:
+        updates = {n[len("update_"):]: f for n, f in vars(W).items()
+                   if n.startswith("update_") and callable(f)}
+    if not updates:
+        return {"skipped": "projlib.widgets has no update_* functions"}
+    controls = getattr(W, "CONTROLS", {})
+    n_states = 4 if args.quick else 8
+    out = {}
+    for name, update in updates.items():
+        ctl = controls.get(name, ())
+        default = {c.name: c.default for c in ctl}
+        fig = W.new_figure(name) if hasattr(W, "new_figure") else None
+        try:
+            t0 = time.perf_counter()
+            update(fig, **default)                 # warm-up: fills the explorers' caches
+            first = time.perf_counter() - t0
+            # every control swept in turn from its minimum to its maximum, the
+            # others at their defaults: states a user reaches by moving one slider
+            states = ([{**default, c.name: v} for c in ctl for v in _sweep(c, n_states)]
+                      if ctl else [default] * n_states)
+            upd, render = [], []
+            for st in states:
+                t0 = time.perf_counter()
+                update(fig, **st)
+                t1 = time.perf_counter()
+                upd.append(t1 - t0)
+                if hasattr(W, "render_png"):
+                    W.render_png(fig)
+                    render.append(time.perf_counter() - t1)
+        except Exception as exc:
+            out[name] = {"error": f"{type(exc).__name__}: {exc}"}
+            continue
+        finally:
+            if fig is not None:
+                import matplotlib.pyplot as plt
+                plt.close(fig)
+        out[name] = {"swept": [c.name for c in ctl], "calls": len(upd),
+                     "first_ms": first * 1e3, "median_ms": statistics.median(upd) * 1e3,
+                     "max_ms": max(upd) * 1e3,
+                     "render_png_median_ms": (statistics.median(render) * 1e3
+                                              if render else None)}
+    return out
+
+
+# ---------------------------------------------------------------------------
+# targets
+# ---------------------------------------------------------------------------
+
+def targets(rows, curve, explorers):
+    by = {(r["case"], r["method"]): r for r in rows}
+    quad = [c["name"] for c in CASES if c["family"] == "quadratic"]
+    lin = [c["name"] for c in CASES if c["family"] == "linear"]
+    out = []
+
+    def add(name, ok, measured):
+        out.append({"target": name, "pass": bool(ok), "measured": measured})
+
+    worst = max(quad, key=lambda c: abs(by[c, "projlib"]["error_rad"]))
+    e = abs(by[worst, "projlib"]["error_rad"])
+    add(f"quadratic law: projlib error <= {QUAD_ERROR_RAD:.0e} rad", e <= QUAD_ERROR_RAD,
+        f"max error {e:.2e} rad ({worst}) over {len(quad)} cases")
+
+    def speed(cases, method, need, label):
+        sp = {c: by[c, method]["speedup_of_projlib"] for c in cases}
+        c = min(sp, key=sp.get)
+        gm = math.exp(sum(math.log(v) for v in sp.values()) / len(sp))
+        add(label, sp[c] > need if need == 1.0 else sp[c] >= need,
+            f"min {sp[c]:.2f}x ({c}: projlib {by[c, 'projlib']['median_ms']:.3f} ms vs "
+            f"{by[c, method]['median_ms']:.3f} ms), geometric mean {gm:.2f}x over "
+            f"{len(cases)} cases")
+
+    speed(quad, "ivp default", 1.0,
+          "quadratic law: projlib faster than straightforward (RK45 default)")
+    speed(quad, "ivp tight", TIGHT_SPEEDUP,
+          f"quadratic law: projlib >= {TIGHT_SPEEDUP:.0f}x faster than straightforward tight")
+    speed(lin, "ivp default", LINEAR_SPEEDUP,
+          f"linearized: projlib >= {LINEAR_SPEEDUP:.0f}x faster than straightforward (RK45)")
+    add(f"Figure-1 curve (100 quadratic optima) < {CURVE_SECONDS:g} s",
+        curve["median_s"] < CURVE_SECONDS,
+        f"{curve['median_s']:.3f} s median of {curve['repeats']} "
+        f"({1e3 * curve['median_s'] / curve['points']:.2f} ms per optimum)")
+    timed_ex = {n: d for n, d in explorers.items() if isinstance(d, dict) and "median_ms" in d}
+    if timed_ex:
+        worst = max(timed_ex, key=lambda n: timed_ex[n]["median_ms"])
+        failed = [n for n, d in explorers.items() if isinstance(d, dict) and "error" in d]
+        w = timed_ex[worst]["median_ms"]
+        add(f"explorer update < {EXPLORER_MS:g} ms median (every explorer)",
+            w < EXPLORER_MS and not failed,
+            f"worst median {w:.1f} ms ({worst}); "
+            + ", ".join(f"{n} {d['median_ms']:.1f}" for n, d in timed_ex.items()) + " ms"
+            + (f"; failed: {', '.join(failed)}" if failed else ""))
+    else:
+        out.append({"target": f"explorer update < {EXPLORER_MS:g} ms median", "pass": None,
+                    "measured": explorers.get("skipped", "no explorer timed")})
+    # information, not targets: the baselines' accuracy
+    for m in ("ivp default", "ivp tight", "paper"):
+        e = max(abs(by[c, m]["error_rad"]) for c in quad)
+        out.append({"target": f"(info) {m} max error on the quadratic law", "pass": None,
+                    "measured": f"{e:.2e} rad = {math.degrees(e):.2e} deg"})
+    return out
+
+
+def print_targets(tg):
+    print()
+    print("Targets (on this machine):")
+    for t in tg:
+        tag = "INFO" if t["pass"] is None else ("PASS" if t["pass"] else "MISS")
+        if t["target"].startswith("(info)"):
+            tag, name = "INFO", t["target"][7:]
+        else:
+            name = t["target"]
+        print(f"  [{tag}] {name}: {t['measured']}")
+
+
+# ---------------------------------------------------------------------------
+# scaling study
+# ---------------------------------------------------------------------------
+
+def _time_one(fn, reps):
+    times = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        try:
+            fn()
+        except Exception as exc:
+            return None, f"{type(exc).__name__}: {exc}"
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times), None
+
+
+def scaling_study(args):
+    reps = 1 if args.quick else 3
+    n_eps = 7 if args.quick else 21
+    out = {"repeats": reps}
+    eps_d = np.logspace(-3, 2, n_eps)
+    eps_l = np.linspace(0.0, 1.5, 6 if args.quick else 16)
+    lift_drag = 0.5
+    series = {}
+    for label, models in (
+            ("eps_d", [pl.QuadraticAero(eps_d=float(e)) for e in eps_d]),
+            ("eps_l", [pl.QuadraticAero(eps_d=lift_drag, eps_l=float(e)) for e in eps_l])):
+        rows = []
+        for m in models:
+            t_pl, err_pl = _time_one(lambda: pl.optimum_angle(m), reps)
+            t_sf, err_sf = _time_one(lambda: B.straightforward(m), reps)
+            rows.append({"eps_d": m.eps_d, "eps_l": m.eps_l,
+                         "projlib_ms": None if t_pl is None else t_pl * 1e3,
+                         "projlib_error": err_pl,
+                         "ivp_default_ms": None if t_sf is None else t_sf * 1e3,
+                         "ivp_default_error": err_sf})
+        series[label] = rows
+        print(f"  scaling over {label}: {len(rows)} points", flush=True)
+    out["vs_eps_d"] = series["eps_d"]
+    out["vs_eps_l"] = {"eps_d": lift_drag, "points": series["eps_l"]}
+    ns = [5, 10, 20] if args.quick else [10, 25, 50, 100, 200]
+    curve = []
+    for n in ns:
+        t = statistics.median(curve_time(np.linspace(0.01, 1.0, n))
+                              for _ in range(1 if n >= 100 or args.quick else reps))
+        curve.append({"points": n, "seconds": t})
+    print(f"  scaling over curve length: {ns}", flush=True)
+    out["curve_vs_points"] = curve
+    return out
+
+
+def plot_scaling(sc, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import matplotlib.ticker  # noqa: F401
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
+
+    def panel(ax, pts, key, xlabel, logx):
+        for col, lab, mk in (("projlib_ms", "projlib optimum_angle", "o-"),
+                             ("ivp_default_ms", "solve_ivp RK45 + minimize_scalar", "s--")):
+            xs = [p[key] for p in pts if p[col] is not None]
+            ys = [p[col] for p in pts if p[col] is not None]
+            ax.plot(xs, ys, mk, ms=4, label=lab)
+            bad = [p[key] for p in pts if p[col] is None]
+            if bad:
+                ax.plot(bad, [min(ys or [1.0])] * len(bad), "rx", ms=8,
+                        label=f"{lab.split()[0]}: raised")
+        if logx:
+            ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("time per optimum (ms)")
+        ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+
+    panel(axes[0], sc["vs_eps_d"], "eps_d", "drag ε_D (quadratic law, ε_L = 0, ζ = 0)", True)
+    axes[0].set_title("time per optimum vs drag")
+    panel(axes[1], sc["vs_eps_l"]["points"], "eps_l",
+          f"lift ε_L (quadratic law, ε_D = {sc['vs_eps_l']['eps_d']:g}, ζ = 0)", False)
+    axes[1].set_title("time per optimum vs lift")
+    ax = axes[2]
+    ns = [c["points"] for c in sc["curve_vs_points"]]
+    ts = [c["seconds"] for c in sc["curve_vs_points"]]
+    ax.loglog(ns, ts, "o-", label="projlib: whole curve (sequential optimum_angle)")
+    per = ts[-1] / ns[-1]
+    ax.loglog(ns, [per * n for n in ns], "k:", lw=0.8, label="proportional to points")
+    ax.axhline(CURVE_SECONDS, color="r", ls=":", label=f"target {CURVE_SECONDS:g} s at 100 points")
+    ax.axvline(100, color="gray", ls=":", lw=0.8)
+    ax.set_xlabel("points on the Figure-1 curve (ε_D in [0.01, 1])")
+    ax.set_ylabel("time per curve (s)")
+    ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+    ax.set_title("time per curve vs number of points")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.suptitle(f"projlib benchmark scaling ({os.cpu_count()} cores, "
+                 f"{datetime.date.today().isoformat()})")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------------------
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true",
+                        help="few repeats and a small scaling study (a smoke test)")
+    parser.add_argument("--no-scaling", action="store_true", help="skip the scaling study")
+    parser.add_argument("--budget", type=float, default=None,
+                        help="seconds spent per method and case (default 1.5, quick 0.1)")
+    parser.add_argument("--max-repeats", type=int, default=20000)
+    parser.add_argument("--out", default=LATEST, help="JSON output path")
+    args = parser.parse_args(argv)
+    if args.budget is None:
+        args.budget = 0.1 if args.quick else 1.5
+    start = time.perf_counter()
+    load0 = os.getloadavg()
+    print(f"projlib {pl.__version__} benchmark: {os.cpu_count()} cores, python "
+          f"{platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}; "
+          f"load average {', '.join(f'{x:.2f}' for x in load0)}"
+          f"{'  [--quick]' if args.quick else ''}")
+    print("references (cached in benchmarks/results/reference.json):", flush=True)
+    refs = R.references(CASES)
+    print(f"timing {len(CASES)} cases x {len(METHODS)} methods "
+          f"(~{args.budget:g} s per method and case):", flush=True)
+    rows = bench_cases(refs, args)
+    print("Figure-1 curve and explorers ...", flush=True)
+    curve = bench_curve(args)
+    explorers = bench_explorers(args)
+    sc = None
+    if not args.no_scaling:
+        print("scaling study ...", flush=True)
+        sc = scaling_study(args)
+        os.makedirs(RESULTS, exist_ok=True)
+        plot_scaling(sc, SCALING_PNG)
+    print_table(rows, refs)
+    rat = ratios(rows)
+    print_ratios(rat)
+    print()
+    print(f"Figure-1 curve: {curve['points']} optima in {curve['median_s']:.3f} s "
+          f"(median of {curve['repeats']})")
+    if "skipped" in explorers:
+        print(f"explorers: skipped ({explorers['skipped']})")
+    else:
+        print("explorer update (median over sweeps of each control; PNG render apart):")
+        for n, d in explorers.items():
+            if "error" in d:
+                print(f"  {n:13s} failed: {d['error']}")
+            else:
+                rp = d["render_png_median_ms"]
+                print(f"  {n:13s} {d['median_ms']:7.1f} ms ({d['calls']} calls, max "
+                      f"{d['max_ms']:.1f}, first "
+                      f"{d['first_ms']:.0f} ms{'' if rp is None else f', render {rp:.0f} ms'})")
+    tg = targets(rows, curve, explorers)
+    print_targets(tg)
+    wall = time.perf_counter() - start
+    load1 = os.getloadavg()
+    print()
+    if sc is not None:
+        print(f"scaling study plot: {os.path.relpath(SCALING_PNG, os.getcwd())}")
+    print(f"benchmark wall time {wall:.1f} s; load average at the end "
+          f"{', '.join(f'{x:.2f}' for x in load1)}")
+    result = {
+        "generated": datetime.datetime.now().isoformat(timespec="seconds"),
+        "machine": {"cores": os.cpu_count(), "platform": platform.platform(),
+                    "python": platform.python_version(), "numpy": np.__version__,
+                    "scipy": scipy.__version__, "projlib": pl.__version__,
+                    "load_average_start": load0, "load_average_end": load1},
+        "options": {"quick": args.quick, "budget_s": args.budget,
+                    "scaling": not args.no_scaling},
+        "methods": {
+            "projlib": "projlib.optimum_angle",
+            "paper": "RK4 dt=1e-3 on the 51-angle grid pi/4 + k pi/100, vectorised numpy",
+            "ivp default": "solve_ivp RK45 (rtol 1e-3, atol 1e-6) + landing event + "
+                           "minimize_scalar bounded (xatol 1e-5)",
+            "ivp tight": "solve_ivp DOP853 (rtol 1e-12, atol 1e-14) + landing event + "
+                         "minimize_scalar bounded (xatol 1e-10)"},
+        "references": {n: {k: v for k, v in r.items() if k != "key"} for n, r in refs.items()},
+        "cases": rows, "ratios": rat, "figure1_curve": curve, "explorers": explorers,
+        "targets": tg, "scaling": sc, "wall_seconds": wall,
+    }
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    tmp = args.out + ".tmp"
+    with open(tmp, "w") as fh:
+        json.dump(result, fh, indent=1)
+    os.replace(tmp, args.out)
+    print(f"results: {os.path.relpath(args.out, os.getcwd())}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
