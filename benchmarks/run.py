@@ -51,7 +51,6 @@ from cases import CASES     # noqa: E402
 
 RESULTS = os.path.join(HERE, "results")
 LATEST = os.path.join(RESULTS, "latest.json")
-SCALING_PNG = os.path.join(RESULTS, "scaling.png")
 
 METHODS = ("projlib", "paper", "ivp default", "ivp tight")
 
@@ -62,6 +61,7 @@ LINEAR_SPEEDUP = 100.0
 CURVE_SECONDS = 1.0
 EXPLORER_MS = 50.0
 CURVE_EPS = np.linspace(0.01, 1.0, 100)
+NAN = float("nan")
 
 
 def run_method(name, case):
@@ -103,8 +103,18 @@ def bench_cases(refs, args):
             min_rep = 3 if name == "paper" else 5
             if args.quick:
                 min_rep = 1 if name == "paper" else 2
-            res, med, n, times = timed(lambda: run_method(name, case), args.budget,
-                                       min_rep, args.max_repeats)
+            try:
+                res, med, n, times = timed(lambda: run_method(name, case), args.budget,
+                                           min_rep, args.max_repeats)
+            except Exception as exc:       # a failure is a result too: record it, go on
+                rows.append({"case": case["name"], "family": case["family"],
+                             "note": case["note"], "model": repr(case["model"]),
+                             "zeta": case["zeta"], "gamma": case["gamma"], "method": name,
+                             "failed": f"{type(exc).__name__}: {exc}", "median_ms": NAN,
+                             "min_ms": NAN, "repeats": 0, "theta": NAN, "psi": NAN,
+                             "error_rad": NAN, "error_deg": NAN, "psi_error_rad": NAN,
+                             "evaluations": 0, "detail": ""})
+                continue
             err = res.theta - ref["theta"]
             rows.append({
                 "case": case["name"], "family": case["family"], "note": case["note"],
@@ -135,6 +145,9 @@ def print_table(rows, refs):
         if last is not None and r["case"] != last:
             print()
         last = r["case"]
+        if "failed" in r:
+            print(f"{r['case']:22s} {r['method']:12s} FAILED: {r['failed']}")
+            continue
         sp = "" if r["method"] == "projlib" else f"{r['speedup_of_projlib']:9.1f}x"
         print(f"{r['case']:22s} {r['method']:12s} {r['median_ms']:10.3f} {r['repeats']:6d} "
               f"{r['evaluations']:5d} {abs(r['error_deg']):10.2e} {abs(r['error_rad']):10.2e} "
@@ -168,7 +181,9 @@ def print_ratios(rat):
     for case, d in rat.items():
         print(f"  {case:22s} " + " ".join(f"{d[m]:11.1f}x" for m in METHODS[1:]))
     for m in METHODS[1:]:
-        vals = [d[m] for d in rat.values()]
+        vals = [d[m] for d in rat.values() if d[m] == d[m]]
+        if not vals:
+            continue
         gm = math.exp(sum(math.log(v) for v in vals) / len(vals))
         print(f"  geometric mean vs {m:12s}: {gm:8.1f}x   (min {min(vals):.1f}x, "
               f"max {max(vals):.1f}x)")
@@ -178,18 +193,30 @@ def print_ratios(rat):
 # Figure 1 curve, explorers
 # ---------------------------------------------------------------------------
 
-def curve_time(eps_values):
+def curve_time(eps_values, failures=None):
+    """Seconds for the optima at eps_values, called one after another.
+
+    A point that raises is recorded in ``failures`` (eps_d, message) and the
+    curve goes on: its time then includes the failed calls.
+    """
     t0 = time.perf_counter()
     for e in eps_values:
-        pl.optimum_angle(pl.QuadraticAero(eps_d=float(e)))
+        try:
+            pl.optimum_angle(pl.QuadraticAero(eps_d=float(e)))
+        except Exception as exc:
+            if failures is not None:
+                failures.append((float(e), f"{type(exc).__name__}: {exc}"))
     return time.perf_counter() - t0
 
 
 def bench_curve(args):
     reps = 1 if args.quick else 3
-    times = [curve_time(CURVE_EPS) for _ in range(reps)]
+    failures = []
+    times = [curve_time(CURVE_EPS, failures) for _ in range(reps)]
+    failed = sorted(set(failures))
     return {"points": len(CURVE_EPS), "eps_d": [0.01, 1.0], "repeats": reps,
-            "median_s": statistics.median(times), "times_s": times}
+            "median_s": statistics.median(times), "times_s": times,
+            "failed_points": len({e for e, _ in failed}), "failures": failed[:10]}
 
 
 def _sweep(control, n):
@@ -275,13 +302,22 @@ def targets(rows, curve, explorers):
     def add(name, ok, measured):
         out.append({"target": name, "pass": bool(ok), "measured": measured})
 
-    worst = max(quad, key=lambda c: abs(by[c, "projlib"]["error_rad"]))
-    e = abs(by[worst, "projlib"]["error_rad"])
-    add(f"quadratic law: projlib error <= {QUAD_ERROR_RAD:.0e} rad", e <= QUAD_ERROR_RAD,
-        f"max error {e:.2e} rad ({worst}) over {len(quad)} cases")
+    failed = [f"{r['case']} ({r['method']}): {r['failed']}" for r in rows if "failed" in r]
+    if failed:
+        add("every method ran on every case", False, "FAILED: " + "; ".join(failed))
+    ok = [c for c in quad if "failed" not in by[c, "projlib"]]
+    worst = max(ok, key=lambda c: abs(by[c, "projlib"]["error_rad"]), default=None)
+    e = abs(by[worst, "projlib"]["error_rad"]) if worst else NAN
+    add(f"quadratic law: projlib error <= {QUAD_ERROR_RAD:.0e} rad",
+        e <= QUAD_ERROR_RAD and len(ok) == len(quad),
+        f"max error {e:.2e} rad ({worst}) over {len(ok)} of {len(quad)} cases")
 
     def speed(cases, method, need, label):
-        sp = {c: by[c, method]["speedup_of_projlib"] for c in cases}
+        sp = {c: by[c, method]["speedup_of_projlib"] for c in cases
+              if "failed" not in by[c, method] and "failed" not in by[c, "projlib"]}
+        if len(sp) < len(cases):
+            add(label, False, f"{len(cases) - len(sp)} of {len(cases)} cases failed")
+            return
         c = min(sp, key=sp.get)
         gm = math.exp(sum(math.log(v) for v in sp.values()) / len(sp))
         add(label, sp[c] > need if need == 1.0 else sp[c] >= need,
@@ -295,10 +331,13 @@ def targets(rows, curve, explorers):
           f"quadratic law: projlib >= {TIGHT_SPEEDUP:.0f}x faster than straightforward tight")
     speed(lin, "ivp default", LINEAR_SPEEDUP,
           f"linearized: projlib >= {LINEAR_SPEEDUP:.0f}x faster than straightforward (RK45)")
+    bad = curve["failed_points"]
     add(f"Figure-1 curve (100 quadratic optima) < {CURVE_SECONDS:g} s",
-        curve["median_s"] < CURVE_SECONDS,
+        curve["median_s"] < CURVE_SECONDS and not bad,
         f"{curve['median_s']:.3f} s median of {curve['repeats']} "
-        f"({1e3 * curve['median_s'] / curve['points']:.2f} ms per optimum)")
+        f"({1e3 * curve['median_s'] / curve['points']:.2f} ms per optimum)"
+        + (f"; {bad} of {curve['points']} points FAILED, e.g. eps_d = "
+           f"{curve['failures'][0][0]:.4g}: {curve['failures'][0][1]}" if bad else ""))
     timed_ex = {n: d for n, d in explorers.items() if isinstance(d, dict) and "median_ms" in d}
     if timed_ex:
         worst = max(timed_ex, key=lambda n: timed_ex[n]["median_ms"])
@@ -314,7 +353,8 @@ def targets(rows, curve, explorers):
                     "measured": explorers.get("skipped", "no explorer timed")})
     # information, not targets: the baselines' accuracy
     for m in ("ivp default", "ivp tight", "paper"):
-        e = max(abs(by[c, m]["error_rad"]) for c in quad)
+        e = max((abs(by[c, m]["error_rad"]) for c in quad if "failed" not in by[c, m]),
+                default=NAN)
         out.append({"target": f"(info) {m} max error on the quadratic law", "pass": None,
                     "measured": f"{e:.2e} rad = {math.degrees(e):.2e} deg"})
     return out
@@ -375,9 +415,10 @@ def scaling_study(args):
     ns = [5, 10, 20] if args.quick else [10, 25, 50, 100, 200]
     curve = []
     for n in ns:
-        t = statistics.median(curve_time(np.linspace(0.01, 1.0, n))
+        fails = []
+        t = statistics.median(curve_time(np.linspace(0.01, 1.0, n), fails)
                               for _ in range(1 if n >= 100 or args.quick else reps))
-        curve.append({"points": n, "seconds": t})
+        curve.append({"points": n, "seconds": t, "failed_calls": len(fails)})
     print(f"  scaling over curve length: {ns}", flush=True)
     out["curve_vs_points"] = curve
     return out
@@ -406,6 +447,7 @@ def plot_scaling(sc, path):
         ax.set_xlabel(xlabel)
         ax.set_ylabel("time per optimum (ms)")
         ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+        ax.yaxis.set_minor_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
 
@@ -425,6 +467,7 @@ def plot_scaling(sc, path):
     ax.set_xlabel("points on the Figure-1 curve (ε_D in [0.01, 1])")
     ax.set_ylabel("time per curve (s)")
     ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+    ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
     ax.set_title("time per curve vs number of points")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
@@ -445,7 +488,8 @@ def main(argv=None):
     parser.add_argument("--budget", type=float, default=None,
                         help="seconds spent per method and case (default 1.5, quick 0.1)")
     parser.add_argument("--max-repeats", type=int, default=20000)
-    parser.add_argument("--out", default=LATEST, help="JSON output path")
+    parser.add_argument("--out", default=LATEST,
+                        help="JSON output path (the scaling PNG goes beside it)")
     args = parser.parse_args(argv)
     if args.budget is None:
         args.budget = 0.1 if args.quick else 1.5
@@ -467,14 +511,16 @@ def main(argv=None):
     if not args.no_scaling:
         print("scaling study ...", flush=True)
         sc = scaling_study(args)
-        os.makedirs(RESULTS, exist_ok=True)
-        plot_scaling(sc, SCALING_PNG)
+        png = os.path.join(os.path.dirname(os.path.abspath(args.out)), "scaling.png")
+        os.makedirs(os.path.dirname(png), exist_ok=True)
+        plot_scaling(sc, png)
     print_table(rows, refs)
     rat = ratios(rows)
     print_ratios(rat)
     print()
     print(f"Figure-1 curve: {curve['points']} optima in {curve['median_s']:.3f} s "
-          f"(median of {curve['repeats']})")
+          f"(median of {curve['repeats']})"
+          + (f"; {curve['failed_points']} points FAILED" if curve["failed_points"] else ""))
     if "skipped" in explorers:
         print(f"explorers: skipped ({explorers['skipped']})")
     else:
@@ -493,7 +539,7 @@ def main(argv=None):
     load1 = os.getloadavg()
     print()
     if sc is not None:
-        print(f"scaling study plot: {os.path.relpath(SCALING_PNG, os.getcwd())}")
+        print(f"scaling study plot: {os.path.relpath(png, os.getcwd())}")
     print(f"benchmark wall time {wall:.1f} s; load average at the end "
           f"{', '.join(f'{x:.2f}' for x in load1)}")
     result = {

@@ -21,6 +21,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
+from . import _hodograph as _h
 from . import _quadratic as _q
 from ._validate import check_angle, check_real
 from .errors import ConvergenceError, NoLandingError, ParameterError
@@ -104,10 +105,13 @@ class Landing:
     dx: float = math.nan    # d x(T)/dp at fixed T, for a launch parameter p
     dy: float = math.nan    # d y(T)/dp at fixed T
     dips: int = 0           # lowest points of y passed (above zeta) before landing
+    dL: float = math.nan    # dL/dp when known directly (hodograph solution)
 
     @property
     def slope(self):
         """dL/dp = x_p + u(T) T_p with T_p = -y_p / v(T) (implicit function theorem)."""
+        if not math.isnan(self.dL):
+            return self.dL
         if self.v == 0.0:
             return math.nan
         return self.dx - self.u * self.dy / self.v
@@ -560,7 +564,15 @@ def _check_status(st):
 
 
 def _land_quadratic(model, w0, zeta, dw0=None):
-    """Landing under Eq. 4 with the compiled DOP853 (see projlib._quadratic)."""
+    """Landing under Eq. 4: hodograph quadrature for drag alone, else the
+    compiled DOP853 (see projlib._hodograph and projlib._quadratic)."""
+    if model.eps_l == 0.0 and model.eps_d > 0.0 and w0.real > 1e-3 * abs(w0):
+        out = _h.land_drag_only(model.eps_d, w0, zeta, dw0)
+        apex = out["apex"]
+        if "never" in out:
+            raise _no_landing(zeta, apex[2])
+        return Landing(out["T"], out["x"], out["u"], out["v"], apex[0], apex[1], apex[2],
+                       dL=out["dL"])
     s0 = [0.0, 0.0, w0.real, w0.imag]
     if dw0 is not None:
         s0 += [0.0, 0.0, dw0.real, dw0.imag]

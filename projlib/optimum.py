@@ -83,6 +83,7 @@ class _Problem:
         self.model, self.zeta, self.gamma = model, zeta, gamma
         self.evaluations = 0
         self.loop_limited = False      # some flight looped past flight.MAX_LOOPS
+        self.infeasible_seen = False   # some flight never came down to zeta
         self._cache = {}
 
     def velocity(self, p):
@@ -104,6 +105,8 @@ class _Problem:
             res = None
         except NoLandingError:
             res = None
+        if res is None:
+            self.infeasible_seen = True
         self._cache[p] = res
         return res
 
@@ -152,12 +155,7 @@ def _feasible_low(prob):
     optimum lies well inside, since dL/dp -> +inf where the apex just reaches
     zeta, and the bracketing below treats unreachable angles as 'go up'.
     """
-    if prob.zeta <= 0.0:
-        return 0.0
-    if prob.landing(HALF_PI) is None and not prob.loop_limited:
-        raise _fl.ZetaAboveApexError(
-            f"zeta must be below the highest reachable apex of this model, got {prob.zeta:.6g}")
-    if prob.landing(0.0) is not None:
+    if prob.zeta <= 0.0 or prob.landing(0.0) is not None:
         return 0.0
     lo, hi = 0.0, HALF_PI            # lo infeasible, hi feasible
     while hi - lo > 1e-6:
@@ -188,11 +186,16 @@ def _bracket_from_guess(prob, p0, lo, hi):
     Angles whose flight cannot reach zeta (only below the feasible ones, for
     zeta > 0) count as 'go up': the range rises steeply next to them.
     """
-    step = 0.02
     s0 = prob.slope(p0)
     if s0 == 0.0:
         return p0, p0
     direction = 1.0 if s0 > 0.0 else -1.0
+    # first step: a Newton step with L'' ~ -4 L (exact in vacuum), a little
+    # long so that it usually brackets the root
+    L0 = prob.landing(p0).x
+    step = 0.02
+    if L0 > 0.0:
+        step = min(max(1.3 * abs(s0) / (4.0 * L0), 1e-6), 0.2)
     a = p0
     while True:
         b = min(max(a + direction * step, lo), hi)
@@ -360,11 +363,13 @@ def optimum_angle(model, zeta=0.0, gamma=0.0):
     if vacuum_like and gamma == 0.0:
         p = math.asin(1.0 / math.sqrt(2.0 - 2.0 * zeta))
         return _result(prob, p, "closed form (Eq. 10)")
-    lo = _feasible_low(prob)
     hi = HALF_PI
+    if zeta > 0.0 and prob.landing(HALF_PI) is None and not prob.loop_limited:
+        raise _fl.ZetaAboveApexError(
+            f"zeta must be below the highest reachable apex of this model, got {zeta:.6g}")
     if _lift(model) < GLOBAL_LIFT:
         try:
-            return _local_optimum(prob, lo, hi)
+            return _local_optimum(prob, 0.0, hi)
         except (_Infeasible, ConvergenceError, NoLandingError, _NotSmooth) as exc:
             if _lift(model) == 0.0:
                 if isinstance(exc, (_Infeasible, _NotSmooth)):
@@ -372,6 +377,7 @@ def optimum_angle(model, zeta=0.0, gamma=0.0):
                         f"the optimum-angle search failed near {math.degrees(exc.args[0]):.6g} deg") from None
                 raise
             # a looping flight met on the way: search the whole interval
+    lo = _feasible_low(prob)
     best = _best_candidate(prob, _global_candidates(prob, lo, hi))
     if best is None and prob.loop_limited:
         return _result(prob, lo, "boundary")          # raises the loop-limit error
@@ -398,9 +404,11 @@ def _local_optimum(prob, lo, hi):
     if a == b:   # a boundary, or the slope vanished exactly at a probe
         p, method = a, _classify_point(prob, a, lo, hi, "stationary point")
     else:
-        p, method = _solve_stationary(prob, a, b), "stationary point"
+        p, method = _stationary_or_jump(prob, a, b)
     res = _boundary_value(prob, p)
-    if res is None or res.dips or method.startswith("boundary") and _lift(prob.model) > 0.0:
+    lifted = _lift(prob.model) > 0.0
+    if res is None or res.dips or method == "jump" or lifted and (
+            method.startswith("boundary") or prob.infeasible_seen):
         raise _NotSmooth(p)
     return _result(prob, p, method)
 
@@ -409,7 +417,10 @@ def _stationary_or_jump(prob, a, b):
     """Root of the slope in [a, b]; a "jump" if the range is discontinuous there."""
     p = _solve_stationary(prob, a, b)
     res = prob.landing(p)
-    scale = abs(res.dx) + abs(res.u * res.dy / res.v) if res.v else math.inf
+    if not math.isnan(res.dL):
+        scale = abs(res.x)
+    else:
+        scale = abs(res.dx) + abs(res.u * res.dy / res.v) if res.v else math.inf
     if abs(res.slope) <= 1e-6 * (1.0 + scale):
         return p, "stationary point"
     return p, "jump"
