@@ -113,9 +113,9 @@ class QuadraticFlight:
             t_new = t - f / d if d != 0.0 else 0.5 * (lo + hi)
             if not lo < t_new < hi:
                 t_new = 0.5 * (lo + hi)
-            if abs(t_new - t) <= 1e-14 * abs(t) or hi - lo <= 1e-14 * abs(hi):
-                # re-integrations agree only to the integration's accuracy:
-                # a Newton step below that is noise
+            if abs(t_new - t) <= 1e-7 * abs(t) or hi - lo <= 1e-14 * abs(hi):
+                # Newton converges quadratically: after a step below 1e-7 the
+                # error is ~1e-14, under the re-integrations' own noise
                 return t_new, self.state_at(t_a, s_a, t_new)
             t = t_new
         return t, s

@@ -35,6 +35,10 @@ MAX_TURNS = 2000
 MAX_LOOPS = 30
 #: Tolerances of the quadratic-law integration.
 RTOL, ATOL = 1e-12, 1e-14
+#: Looser tolerance for the optimum search's iterations: the optimum angle
+#: from it is measured within 5e-12 rad of the tight one; the reported range
+#: and flight time come from one flight at RTOL.
+SEARCH_RTOL = 1e-10
 
 _XTOL = 1e-300          # brentq: relative tolerance only
 _RTOL_ROOT = 4 * np.finfo(float).eps
@@ -563,7 +567,7 @@ def _check_status(st):
         raise ConvergenceError(f"the quadratic-law integration failed: {st.message}")
 
 
-def _land_quadratic(model, w0, zeta, dw0=None):
+def _land_quadratic(model, w0, zeta, dw0=None, rtol=None):
     """Landing under Eq. 4: hodograph quadrature for drag alone, else the
     compiled DOP853 (see projlib._hodograph and projlib._quadratic)."""
     if model.eps_l == 0.0 and model.eps_d > 0.0 and w0.real > 1e-3 * abs(w0):
@@ -581,7 +585,8 @@ def _land_quadratic(model, w0, zeta, dw0=None):
         raise NoLandingError(
             "lift exactly balances gravity at this launch: the projectile flies level "
             f"forever and never comes down to zeta = {zeta:.6g}")
-    flight = _q.QuadraticFlight(model, s0, RTOL, ATOL)
+    rtol = RTOL if rtol is None else rtol
+    flight = _q.QuadraticFlight(model, s0, rtol, ATOL * rtol / RTOL)
     if zeta == 0.0 and w0.imag <= 0.0 and (w0.imag < 0.0 or flight.rhs(0.0, s0)[3] < 0.0):
         out = {"T": 0.0, "s": s0, "apex": (0.0, 0.0, 0.0), "dips": 0}   # falls at once
     else:
@@ -608,11 +613,12 @@ def _land_quadratic(model, w0, zeta, dw0=None):
 
 
 # --------------------------------------------------------------------------
-def land(model, w0, zeta, dw0=None):
+def land(model, w0, zeta, dw0=None, rtol=None):
     """Landing of ``model`` launched with complex velocity ``w0`` (internal).
 
     ``dw0`` is the derivative of the launch velocity with respect to a launch
     parameter; when given, the Landing carries dx, dy and thus ``slope``.
+    ``rtol`` loosens the quadratic-law integration (default RTOL).
     """
     if isinstance(model, Vacuum):
         return _land_vacuum(w0, zeta, dw0)
@@ -620,7 +626,7 @@ def land(model, w0, zeta, dw0=None):
         if model.alpha == 0.0 and model.beta == 0.0:
             return _land_vacuum(w0, zeta, dw0)
         return _land_linear(model.alpha, model.beta, w0, zeta, dw0)
-    return _land_quadratic(model, w0, zeta, dw0)
+    return _land_quadratic(model, w0, zeta, dw0, rtol)
 
 
 def launch_velocity(theta, speed=1.0):

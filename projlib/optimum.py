@@ -31,7 +31,9 @@ SCAN_POINTS = 24
 #: weaker lift a local search is tried first and checked (measured: it agrees
 #: with the global search wherever it succeeds).
 GLOBAL_LIFT = 0.7
-_XTOL = 1e-15
+#: Brent's method stops when the bracket of the root of dL/dp is this small
+#: (rad): a thousand times below the 1e-9 rad the library promises.
+_XTOL = 1e-12
 
 
 @dataclass(frozen=True)
@@ -99,7 +101,7 @@ class _Problem:
         self.evaluations += 1
         w0, dw0 = self.velocity(p)
         try:
-            res = _fl.land(self.model, w0, self.zeta, dw0)
+            res = _fl.land(self.model, w0, self.zeta, dw0, rtol=_fl.SEARCH_RTOL)
         except _fl.TooManyLoopsError:
             self.loop_limited = True
             res = None
@@ -170,7 +172,7 @@ def _feasible_low(prob):
 def _solve_stationary(prob, a, b):
     """Root of dL/dp in [a, b] where the slope goes from + to -."""
     try:
-        p = brentq(prob.slope, a, b, xtol=_XTOL, rtol=1e-15, maxiter=200)
+        p = brentq(prob.slope, a, b, xtol=_XTOL, rtol=_XTOL, maxiter=200)
     except _Infeasible as exc:
         raise NoLandingError(
             f"the range is largest next to launches that never come down to zeta "
@@ -449,7 +451,11 @@ def _result(prob, p, method):
         raise ConvergenceError(
             f"the range is not smooth near {math.degrees(p):.6g} deg and no stationary "
             "point, edge or boundary explains its maximum there")
-    w0, _ = prob.velocity(p)
+    w0, dw0 = prob.velocity(p)
+    if (isinstance(prob.model, QuadraticAero) and prob.model.eps_l > 0.0 and p in prob._cache
+            and not method.startswith("edge")):
+        res = _fl.land(prob.model, w0, prob.zeta, dw0)     # the reported flight, at RTOL
+        prob.evaluations += 1
     theta = p if prob.gamma == 0.0 else math.atan2(w0.imag, w0.real)
     return Optimum(theta=theta, theta_deg=math.degrees(theta), range=float(res.x),
                    flight_time=float(res.T), psi=p, psi_deg=math.degrees(p),

@@ -201,3 +201,23 @@ def test_random_bad_angles_never_give_a_silent_nan(theta):
     assume(not (isinstance(theta, float) and 0.0 <= theta <= math.pi / 2))
     with pytest.raises(ParameterError, match="theta"):
         pl.flight_time(pl.LinearAero(0.1), theta)
+
+
+# --- quadratic drag alone: hodograph quadrature (no ODE) ----------------------------
+@pytest.mark.parametrize("ed,th,z", [(1.0, 0.7, 0.0), (0.3, 0.5, -0.5), (100.0, 0.8, 0.0),
+                                     (1e-4, 0.7, 0.0), (3.0, 1.5, -1.0), (1.0, 0.05, 0.0),
+                                     (0.5, 0.9, 0.1), (20.0, 0.3, -3.0), (1.0, 0.0, -0.3)])
+def test_drag_alone_range_from_the_hodograph_matches_an_integration(ed, th, z):
+    T, s, _ = integrate(quadratic_rhs(ed, 0.0), th, z, t_end=2000.0)
+    assert pl.flight_time(pl.QuadraticAero(ed), th, z) == pytest.approx(T, rel=1e-11)
+    assert pl.flight_range(pl.QuadraticAero(ed), th, z) == pytest.approx(s[0], rel=1e-11, abs=1e-15)
+
+
+@given(ed=st.floats(0.01, 10.0), th=st.floats(0.05, 1.5), z=st.floats(-2.0, 0.0))
+def test_hodograph_slope_is_the_derivative_of_the_range(ed, th, z):
+    from projlib.flight import land, launch_velocity
+    m = pl.QuadraticAero(ed)
+    w0 = launch_velocity(th)
+    h = 1e-6
+    fd = (pl.flight_range(m, th + h, z) - pl.flight_range(m, th - h, z)) / (2 * h)
+    assert land(m, w0, z, 1j * w0).slope == pytest.approx(fd, abs=1e-7 * (1 + abs(fd)))
