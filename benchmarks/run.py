@@ -424,6 +424,14 @@ def scaling_study(args):
     return out
 
 
+def _label_2_5(y, pos=None):
+    """Minor log-axis tick label: only at 2 and 5 times a power of ten."""
+    if y <= 0:
+        return ""
+    m = y / 10.0 ** math.floor(math.log10(y) + 1e-9)
+    return f"{y:g}" if min(abs(m - 2), abs(m - 5)) < 1e-6 else ""
+
+
 def plot_scaling(sc, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -447,7 +455,7 @@ def plot_scaling(sc, path):
         ax.set_xlabel(xlabel)
         ax.set_ylabel("time per optimum (ms)")
         ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
-        ax.yaxis.set_minor_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+        ax.yaxis.set_minor_formatter(matplotlib.ticker.FuncFormatter(_label_2_5))
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
 
@@ -470,7 +478,7 @@ def plot_scaling(sc, path):
     ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
     ax.set_title("time per curve vs number of points")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left")
     fig.suptitle(f"projlib benchmark scaling ({os.cpu_count()} cores, "
                  f"{datetime.date.today().isoformat()})")
     fig.tight_layout()

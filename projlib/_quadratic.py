@@ -110,14 +110,15 @@ class QuadraticFlight:
             else:
                 hi = t
             d = rate(s)
-            t_new = t - f / d if d != 0.0 else 0.5 * (lo + hi)
-            if not lo < t_new < hi:
-                t_new = 0.5 * (lo + hi)
-            if abs(t_new - t) <= 1e-7 * abs(t) or hi - lo <= 1e-14 * abs(hi):
+            newton = t - f / d if d != 0.0 else math.nan
+            if abs(newton - t) <= 1e-7 * abs(t):
                 # Newton converges quadratically: after a step below 1e-7 the
                 # error is ~1e-14, under the re-integrations' own noise
+                t_new = min(max(newton, t_a), t_b)
                 return t_new, self.state_at(t_a, s_a, t_new)
-            t = t_new
+            t = newton if lo < newton < hi else 0.5 * (lo + hi)
+            if hi - lo <= 1e-15 * abs(hi):
+                return t, self.state_at(t_a, s_a, t)
         return t, s
 
 

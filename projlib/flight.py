@@ -443,128 +443,16 @@ def _quadratic_time_bound(model, zeta):
     return base + 20.0 * (1.0 + abs(zeta)) / sink
 
 
-class _QuadraticSolution:
-    """A quadratic-law flight to landing, possibly in two integration stages."""
-
-    def __init__(self, stages, T, s_land, apex, dips):
-        self.stages, self.T, self.s_land, self.apex, self.dips = stages, T, s_land, apex, dips
-
-    def __call__(self, t):
-        """States (rows x, y, u, v, ...) at the times ``t`` from the dense output."""
-        t = np.asarray(t, dtype=float)
-        out = np.empty((len(self.s_land), t.size))
-        for k, st in enumerate(self.stages):
-            lo, hi = st.t[0], st.t[-1]
-            mask = (t >= lo) & ((t <= hi) if k == len(self.stages) - 1 else (t < hi))
-            if mask.any():
-                out[:, mask] = st.sol(t[mask])
-        return out
-
-
-def _integrate_quadratic(model, w0, zeta, dw0=None, dense=False):
-    """Integrate Eq. 4 from launch to landing at y = zeta (first downward crossing)."""
-    with_sens = dw0 is not None
-    s0 = [0.0, 0.0, w0.real, w0.imag]
-    if with_sens:
-        s0 += [0.0, 0.0, dw0.real, dw0.imag]
-    rhs = _rhs_quadratic(model.eps_d, model.eps_l, with_sens)
-    if (w0.imag == 0.0 and model.eps_d == 0.0
-            and model.eps_l * abs(w0) * w0.real == 1.0):
-        raise NoLandingError(
-            "lift exactly balances gravity at this launch: the projectile flies level "
-            f"forever and never comes down to zeta = {zeta:.6g}")
-
-    def land(t, s):
-        return s[1] - zeta
-    land.terminal, land.direction = True, -1.0
-
-    def apex(t, s):
-        return s[3]
-    apex.direction = -1.0
-
-    def bottom(t, s):
-        return s[3]
-    bottom.direction = 1.0
-    # without drag the speed and height are periodic in time (lift does no
-    # work): the first lowest point decides whether the flight ever lands
-    bottom.terminal = 1 if model.eps_d == 0.0 else MAX_LOOPS
-    t_end = _quadratic_time_bound(model, zeta)
-    stages, apexes = [], []
-    t0, y0 = 0.0, 0.0
-    if w0.imag > 0.0:
-        # Rise to the first apex without a landing event: y only grows before
-        # it, and a landing event at the launch point (y = zeta = 0 at t = 0)
-        # would catch grazing launches at t = 0.
-        apex.terminal = True
-        st = solve_ivp(rhs, (0.0, t_end), s0, method="DOP853", rtol=RTOL, atol=ATOL,
-                       events=(apex,), dense_output=dense)
-        _check_status(st)
-        if not len(st.t_events[0]):
-            raise _no_landing(zeta, 0.0, f" within the time limit t = {t_end:.4g}")
-        s_apex = st.y_events[0][0]
-        apexes.append((float(st.t_events[0][0]), float(s_apex[0]), float(s_apex[1])))
-        if s_apex[1] < zeta and model.eps_l == 0.0:
-            raise _no_landing(zeta, float(s_apex[1]))   # without lift, one apex only
-        stages.append(st)
-        t0, y0, s0 = float(st.t_events[0][0]), float(s_apex[1]), s_apex
-        apex.terminal = False
-    st = solve_ivp(rhs, (t0, t_end), s0, method="DOP853", rtol=RTOL, atol=ATOL,
-                   events=(land, apex, bottom), dense_output=True)
-    _check_status(st)
-    stages.append(st)
-    T, s_land, dips = _first_landing(st, t0, y0, zeta)
-    apexes += [(float(t), float(s[0]), float(s[1]))
-               for t, s in zip(st.t_events[1], st.y_events[1]) if t <= T]
-    best = max(apexes, key=lambda a: a[2], default=(0.0, 0.0, 0.0))
-    if best[2] < 0.0:
-        best = (0.0, 0.0, 0.0)
-    if s_land is None:
-        if model.eps_d > 0.0 and st.status == 1 and len(st.t_events[2]) >= MAX_LOOPS:
-            raise TooManyLoopsError(
-                f"the flight loops more than {MAX_LOOPS} times without coming down to "
-                f"zeta = {zeta:.6g}")
-        why = (": its loops repeat without reaching it" if model.eps_d == 0.0
-               else f" within the time limit t = {t_end:.4g}")
-        raise _no_landing(zeta, best[2], why)
-    return _QuadraticSolution(stages, T, s_land, best, dips)
-
-
-def _first_landing(st, t0, y0, zeta):
-    """First descent to zeta, as (T, state, dips), or (inf, None, dips).
-
-    The landing event, unless a lowest point before it touches zeta, or lies
-    below zeta after a top above it (a shallow dip inside one step that the
-    step-wise event detection passed over).
-    """
-    T = float(st.t_events[0][0]) if len(st.t_events[0]) else math.inf
-    s_land = st.y_events[0][0] if len(st.t_events[0]) else None
-    tol = 1e-9 * (1.0 + abs(zeta))
-    turns = sorted([(float(t), 1, sv) for t, sv in zip(st.t_events[1], st.y_events[1])]
-                   + [(float(t), -1, sv) for t, sv in zip(st.t_events[2], st.y_events[2])],
-                   key=lambda e: e[0])
-    t_top, y_top = t0, y0
-    dips = 0
-    for t, kind, sv in turns:
-        if t >= T:
-            break
-        if kind == 1:
-            t_top, y_top = t, float(sv[1])
-            continue
-        if t <= t0:
-            continue
-        if sv[1] <= zeta + tol and y_top >= zeta:
-            if sv[1] >= zeta - tol:
-                return t, sv, dips                  # touches zeta at its lowest point
-            g = lambda tt: float(st.sol(tt)[1]) - zeta
-            tl = brentq(g, t_top, t, xtol=1e-300, rtol=_RTOL_ROOT)
-            return tl, st.sol(tl), dips
-        dips += 1
-    return T, s_land, dips
-
-
-def _check_status(st):
-    if st.status == -1:
-        raise ConvergenceError(f"the quadratic-law integration failed: {st.message}")
+def _quadratic_samples(model, w0, t):
+    """States of a quadratic-law flight at the times t (landing already known)."""
+    if len(t) < 2 or t[-1] == 0.0:
+        return tuple(np.full(len(t), c) for c in (0.0, 0.0, w0.real, w0.imag))
+    sol = solve_ivp(_rhs_quadratic(model.eps_d, model.eps_l, False), (0.0, float(t[-1])),
+                    [0.0, 0.0, w0.real, w0.imag], method="DOP853", rtol=RTOL, atol=ATOL,
+                    t_eval=t)
+    if sol.status != 0:
+        raise ConvergenceError(f"the quadratic-law integration failed: {sol.message}")
+    return tuple(np.array(row) for row in sol.y)
 
 
 def _land_quadratic(model, w0, zeta, dw0=None, rtol=None):
@@ -711,23 +599,20 @@ def trajectory(model, theta, zeta=0.0, *, speed=1.0, n=201):
     theta, zeta, speed = _checked(model, theta, zeta, speed)
     n = check_int("n", n, 2, 1_000_000)
     w0 = launch_velocity(theta, speed)
+    info = land(model, w0, zeta)
+    t = np.linspace(0.0, info.T, n)
     if isinstance(model, QuadraticAero):
-        sol = _integrate_quadratic(model, w0, zeta, dense=True)
-        T, best = sol.T, sol.apex
-        t = np.linspace(0.0, T, n)
-        s = sol(t)
-        s[:, -1] = sol.s_land[:4]
-        x, y, u, v = s[0], s[1], s[2], s[3]
-        y[-1] = zeta
-        info = Landing(T, float(x[-1]), float(u[-1]), float(v[-1]), *best)
+        x, y, u, v = _quadratic_samples(model, w0, t)
     else:
-        info = land(model, w0, zeta)
-        t = np.linspace(0.0, info.T, n)
         z, w = _linear_arrays(model, w0, t)
         x, y, u, v = z.real, z.imag, w.real, w.imag
-        x[-1], y[-1] = info.x, zeta
+    x[-1], y[-1], u[-1], v[-1] = info.x, zeta, info.u, info.v
+    apex_x, apex_y = info.apex_x, info.apex_y
+    if isinstance(model, QuadraticAero) and y.max() > apex_y:   # refine a rough apex
+        k = int(np.argmax(y))
+        apex_x, apex_y = float(x[k]), float(y[k])
     return Trajectory(t=t, x=x, y=y, u=u, v=v, range=float(info.x), flight_time=float(info.T),
-                      apex_x=float(info.apex_x), apex_y=float(info.apex_y), theta=theta,
+                      apex_x=float(apex_x), apex_y=float(apex_y), theta=theta,
                       zeta=zeta, speed=speed, model=model)
 
 

@@ -454,8 +454,11 @@ def _result(prob, p, method):
     w0, dw0 = prob.velocity(p)
     if (isinstance(prob.model, QuadraticAero) and prob.model.eps_l > 0.0 and p in prob._cache
             and not method.startswith("edge")):
-        res = _fl.land(prob.model, w0, prob.zeta, dw0)     # the reported flight, at RTOL
-        prob.evaluations += 1
+        try:
+            res = _fl.land(prob.model, w0, prob.zeta, dw0)     # the reported flight, at RTOL
+            prob.evaluations += 1
+        except NoLandingError:
+            pass          # a limit p -> 0+ (level flight at p = 0): keep it
     theta = p if prob.gamma == 0.0 else math.atan2(w0.imag, w0.real)
     return Optimum(theta=theta, theta_deg=math.degrees(theta), range=float(res.x),
                    flight_time=float(res.T), psi=p, psi_deg=math.degrees(p),

@@ -271,3 +271,13 @@ def test_weak_drag_with_strong_lift_loops_too_often_to_certify_an_optimum():
     from projlib.errors import ConvergenceError
     with pytest.raises(ConvergenceError, match="loop more than"):
         pl.optimum_angle(pl.QuadraticAero(0.05, 3.0), -1.0)
+
+
+@pytest.mark.parametrize("zeta,gamma", [(-0.3, 0.6), (0.0, 0.0), (0.2, 1.5), (-1.0, 0.1)])
+def test_quadratic_law_without_air_reproduces_the_closed_forms(zeta, gamma):
+    # the ODE route with eps_d = eps_l = 0 against Eq. 10 / Eqs. 19-21
+    opt = pl.optimum_angle(pl.QuadraticAero(0.0, 0.0), zeta, gamma)
+    ref = pl.runup.optimum(gamma, zeta)
+    assert opt.psi == pytest.approx(ref.psi, abs=1e-11)
+    assert opt.theta == pytest.approx(ref.theta, abs=1e-11)
+    assert opt.range == pytest.approx(ref.range, rel=1e-12)
