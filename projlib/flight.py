@@ -141,8 +141,10 @@ def check_speed(speed):
 
 def _no_landing(zeta, apex_y, why=""):
     if apex_y < zeta:
-        return ZetaAboveApexError(
+        err = ZetaAboveApexError(
             f"zeta must be below the apex height {apex_y:.6g} of this flight, got {zeta:.6g}")
+        err.apex_y = apex_y
+        return err
     return NoLandingError(f"the flight never comes back down to zeta = {zeta:.6g}{why}")
 
 

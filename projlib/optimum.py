@@ -86,6 +86,7 @@ class _Problem:
         self.evaluations = 0
         self.loop_limited = False      # some flight looped past flight.MAX_LOOPS
         self.infeasible_seen = False   # some flight never came down to zeta
+        self.last_apex = None          # apex of the last flight below zeta, if known
         self._cache = {}
 
     def velocity(self, p):
@@ -105,7 +106,8 @@ class _Problem:
         except _fl.TooManyLoopsError:
             self.loop_limited = True
             res = None
-        except NoLandingError:
+        except NoLandingError as exc:
+            self.last_apex = getattr(exc, "apex_y", None)
             res = None
         if res is None:
             self.infeasible_seen = True
@@ -367,8 +369,10 @@ def optimum_angle(model, zeta=0.0, gamma=0.0):
         return _result(prob, p, "closed form (Eq. 10)")
     hi = HALF_PI
     if zeta > 0.0 and prob.landing(HALF_PI) is None and not prob.loop_limited:
+        top = "" if prob.last_apex is None else f" {prob.last_apex:.6g}"
         raise _fl.ZetaAboveApexError(
-            f"zeta must be below the highest reachable apex of this model, got {zeta:.6g}")
+            f"zeta must be below the highest reachable apex{top} of this model (a vertical "
+            f"launch), got {zeta:.6g}")
     if _lift(model) < GLOBAL_LIFT:
         try:
             return _local_optimum(prob, 0.0, hi)
