@@ -49,8 +49,8 @@ class DragFlight:
         s0 = self.s0
         self.C = 1.0 / self.u0 ** 2 + k * (s0 * math.sqrt(1.0 + s0 * s0) + math.asinh(s0))
         # 1/u^2 = C - 2 k G(s) vanishes just beyond s0: a real pole there
-        self.pole = self.s0 + 1.0 / (2.0 * k * self.u0 ** 2 * math.sqrt(1.0 + self.s0 ** 2)) \
-            if k > 0.0 else math.inf
+        rate = 2.0 * k * self.u0 ** 2 * math.sqrt(1.0 + self.s0 ** 2)
+        self.pole = self.s0 + 1.0 / rate if rate > 0.0 else math.inf
 
     def u2(self, s):
         return 1.0 / (self.C - 2.0 * self.k * _G(s))
