@@ -34,7 +34,7 @@ lab: $(STAMP)
 	$(BIN)/jupyter lab notebooks/
 
 test: $(STAMP)
-	$(BIN)/python -m pytest tests
+	$(BIN)/python -m pytest --doctest-modules tests projlib
 	@if ls notebooks/*.ipynb >/dev/null 2>&1; then \
 		echo "$(BIN)/python -m pytest --nbval --nbval-current-env notebooks"; \
 		$(BIN)/python -m pytest --nbval --nbval-current-env notebooks; \

@@ -14,7 +14,7 @@ from . import errors
 from .errors import ConvergenceError, NoLandingError, ParameterError
 from .flight import Trajectory, flight_range, flight_time, trajectory
 from .models import LinearAero, QuadraticAero, Vacuum
-from .optimum import Optimum, optimum_angle
+from .optimum import Optimum, initial_slope, optimum_angle
 
 __version__ = "0.1.0"
 
@@ -35,7 +35,7 @@ def __dir__():
 
 __all__ = [
     "Vacuum", "LinearAero", "QuadraticAero", "Trajectory", "Optimum",
-    "trajectory", "flight_range", "flight_time", "optimum_angle",
+    "trajectory", "flight_range", "flight_time", "optimum_angle", "initial_slope",
     "ParameterError", "NoLandingError", "ConvergenceError",
     "errors", *_LAZY,
 ]

@@ -89,6 +89,23 @@ class Trajectory:
     def theta_deg(self):
         return math.degrees(self.theta)
 
+    def time_average(self, values):
+        """Time average over the flight of samples taken at ``t`` (trapezoid rule).
+
+        Examples
+        --------
+        >>> tr = trajectory(Vacuum(), 0.5)
+        >>> bool(abs(tr.time_average(tr.u) - tr.u[0]) < 1e-12)   # u is constant in vacuum
+        True
+        """
+        values = np.asarray(values, dtype=float)
+        if values.shape != self.t.shape:
+            raise ParameterError(
+                f"values must have one sample per time, shape {self.t.shape}, got {values.shape}")
+        if self.flight_time == 0.0:
+            return float(values[0])
+        return float(np.trapezoid(values, self.t) / self.flight_time)
+
     @property
     def landing_angle(self):
         """Angle of the velocity below the horizontal at landing (rad)."""

@@ -469,3 +469,37 @@ def _result(prob, p, method):
                    speed=abs(w0), slope=float(res.slope) if res.v else math.nan,
                    gamma=prob.gamma, zeta=prob.zeta, method=method,
                    evaluations=prob.evaluations, model=prob.model)
+
+
+def initial_slope(angle_of, h=1e-3, angle0=None):
+    """d(angle)/d(eps) at eps = 0, by Richardson extrapolation.
+
+    From angle_of(h) and angle_of(2h): s = 2 s(h) - s(2h) with s(e) the
+    difference quotient, which removes the O(h) error (the paper's "initial
+    slopes", Sec. 3.2-3.4).
+
+    Parameters
+    ----------
+    angle_of : callable
+        eps -> angle in radians, e.g. ``lambda e: optimum_angle(QuadraticAero(e)).theta``.
+    h : float
+        Step in eps, in (0, 0.1].
+    angle0 : float, optional
+        The angle at eps = 0 (default: ``angle_of(0.0)``).
+
+    Returns
+    -------
+    float
+        Slope in radians per unit of eps.
+
+    Examples
+    --------
+    >>> s = initial_slope(lambda a: optimum_angle(LinearAero(a)).theta)
+    >>> round(s, 5)          # -sqrt(2)/6, Eq. 13
+    -0.2357
+    """
+    h = check_real("h", h, 0.0, 0.1, low_open=True)
+    base = angle_of(0.0) if angle0 is None else check_real("angle0", angle0)
+    s1 = (angle_of(h) - base) / h
+    s2 = (angle_of(2.0 * h) - base) / (2.0 * h)
+    return float(2.0 * s1 - s2)

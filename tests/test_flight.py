@@ -221,3 +221,12 @@ def test_hodograph_slope_is_the_derivative_of_the_range(ed, th, z):
     h = 1e-6
     fd = (pl.flight_range(m, th + h, z) - pl.flight_range(m, th - h, z)) / (2 * h)
     assert land(m, w0, z, 1j * w0).slope == pytest.approx(fd, abs=1e-7 * (1 + abs(fd)))
+
+
+def test_time_average_of_the_speed_along_a_flight():
+    tr = pl.trajectory(pl.Vacuum(), math.pi / 4, n=2001)
+    # in vacuum u is constant and v falls linearly: <v> = 0 over a flight to zeta = 0
+    assert tr.time_average(tr.u) == pytest.approx(math.cos(math.pi / 4), rel=1e-12)
+    assert tr.time_average(tr.v) == pytest.approx(0.0, abs=1e-12)
+    with pytest.raises(ParameterError, match="one sample per time"):
+        tr.time_average(tr.u[:-1])

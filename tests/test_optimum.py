@@ -281,3 +281,21 @@ def test_quadratic_law_without_air_reproduces_the_closed_forms(zeta, gamma):
     assert opt.psi == pytest.approx(ref.psi, abs=1e-11)
     assert opt.theta == pytest.approx(ref.theta, abs=1e-11)
     assert opt.range == pytest.approx(ref.range, rel=1e-12)
+
+
+def test_initial_slope_helper_extrapolates_the_paper_slopes():
+    s = pl.initial_slope(lambda a: theta_opt(pl.LinearAero(a)))
+    assert s == pytest.approx(-SQRT2 / 6, abs=2e-6)
+    assert pl.initial_slope(pl.formulas.cohen_angle) == pytest.approx(-1 / 8, abs=1e-5)
+    with pytest.raises(ParameterError, match="h must be in"):
+        pl.initial_slope(pl.formulas.cohen_angle, h=0.0)
+
+
+@pytest.mark.parametrize("eps_d,eps_l", [(0.5, 0.0), (0.0, 1.0)])
+def test_regressions_seen_during_the_speed_work(eps_d, eps_l):
+    # both once raised while the solver was being rewritten
+    opt = pl.optimum_angle(pl.QuadraticAero(eps_d, eps_l))
+    if eps_l == 1.0:
+        assert opt.theta == 0.0 and opt.range == pytest.approx(2.2214415, abs=1e-6)
+    else:
+        assert opt.method == "stationary point" and 41.0 < opt.theta_deg < 43.5
