@@ -27,13 +27,18 @@ HALF_PI = 0.5 * math.pi
 #: Number of angles probed for the global maximum when lift can make the range
 #: multimodal or discontinuous.
 SCAN_POINTS = 24
-#: Lift parameter from which the range is searched globally at once: with
-#: weaker lift a local search is tried first and checked (measured: it agrees
-#: with the global search wherever it succeeds).
+#: Lift parameter from which the global search scans twice as many angles.
+#: (A local search is always tried first and checked: no dips before landing,
+#: no unreachable angle met, a true stationary point.  Measured on 570 cases
+#: with lift up to 2 and zeta from -3 to 0.3, it agreed with the global search
+#: wherever it was accepted.)
 GLOBAL_LIFT = 0.7
 #: Brent's method stops when the bracket of the root of dL/dp is this small
 #: (rad): a thousand times below the 1e-9 rad the library promises.
 _XTOL = 1e-12
+#: A bound on the flights one search may compute (a safety net: searches
+#: measured here take 5-10, or a few hundred with looping flights).
+MAX_EVALUATIONS = 3000
 
 
 @dataclass(frozen=True)
@@ -100,6 +105,9 @@ class _Problem:
         if p in self._cache:
             return self._cache[p]
         self.evaluations += 1
+        if self.evaluations > MAX_EVALUATIONS:
+            raise ConvergenceError(
+                f"the optimum-angle search gave up after {MAX_EVALUATIONS} flights")
         w0, dw0 = self.velocity(p)
         try:
             res = _fl.land(self.model, w0, self.zeta, dw0, rtol=_fl.SEARCH_RTOL)
@@ -190,6 +198,10 @@ def _bracket_from_guess(prob, p0, lo, hi):
     Angles whose flight cannot reach zeta (only below the feasible ones, for
     zeta > 0) count as 'go up': the range rises steeply next to them.
     """
+    for _ in range(60):              # a start too low to reach zeta: go up
+        if prob.landing(p0) is not None:
+            break
+        p0 = 0.5 * (p0 + hi)
     s0 = prob.slope(p0)
     if s0 == 0.0:
         return p0, p0
@@ -203,14 +215,20 @@ def _bracket_from_guess(prob, p0, lo, hi):
     a = p0
     while True:
         b = min(max(a + direction * step, lo), hi)
-        for _ in range(60):
-            try:
-                sb = prob.slope(b)
-                break
-            except _Infeasible:
+        try:
+            sb = prob.slope(b)
+        except _Infeasible:
+            if _lift(prob.model) > 0.0:
+                raise                 # an edge of looping flights: the global search
+            # without lift only too-low angles miss zeta, and the range rises
+            # steeply towards them: a feasible angle between has slope > 0
+            for _ in range(60):
                 b = 0.5 * (a + b)
-        else:
-            raise _Infeasible(b)
+                if prob.landing(b) is not None:
+                    break
+            else:
+                raise
+            sb = prob.slope(b)
         if sb == 0.0:
             return b, b
         if (sb > 0.0) != (direction > 0.0):
@@ -373,16 +391,16 @@ def optimum_angle(model, zeta=0.0, gamma=0.0):
         raise _fl.ZetaAboveApexError(
             f"zeta must be below the highest reachable apex{top} of this model (a vertical "
             f"launch), got {zeta:.6g}")
-    if _lift(model) < GLOBAL_LIFT:
-        try:
-            return _local_optimum(prob, 0.0, hi)
-        except (_Infeasible, ConvergenceError, NoLandingError, _NotSmooth) as exc:
-            if _lift(model) == 0.0:
-                if isinstance(exc, (_Infeasible, _NotSmooth)):
-                    raise ConvergenceError(
-                        f"the optimum-angle search failed near {math.degrees(exc.args[0]):.6g} deg") from None
-                raise
-            # a looping flight met on the way: search the whole interval
+    try:
+        return _local_optimum(prob, 0.0, hi)
+    except (_Infeasible, ConvergenceError, NoLandingError, _NotSmooth) as exc:
+        if _lift(model) == 0.0:
+            if isinstance(exc, (_Infeasible, _NotSmooth)):
+                raise ConvergenceError(
+                    f"the optimum-angle search failed near {math.degrees(exc.args[0]):.6g} deg"
+                ) from None
+            raise
+        # a looping flight met on the way: search the whole interval
     lo = _feasible_low(prob)
     best = _best_candidate(prob, _global_candidates(prob, lo, hi))
     if best is None and prob.loop_limited:

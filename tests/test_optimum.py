@@ -299,3 +299,28 @@ def test_regressions_seen_during_the_speed_work(eps_d, eps_l):
         assert opt.theta == 0.0 and opt.range == pytest.approx(2.2214415, abs=1e-6)
     else:
         assert opt.method == "stationary point" and 41.0 < opt.theta_deg < 43.5
+
+
+@pytest.mark.parametrize("model", [pl.LinearAero(1.0), pl.QuadraticAero(3.0), pl.QuadraticAero(1.0, 0.3)],
+                         ids=str)
+def test_landing_high_above_launch_starts_the_search_where_flights_reach_it(model):
+    # at 45 deg these flights peak below zeta = 0.2; steeper ones reach it
+    opt = pl.optimum_angle(model, 0.2)
+    assert opt.theta_deg > 45.0 and opt.method == "stationary point"
+    L = lambda th: pl.flight_range(model, th, 0.2)
+    assert L(opt.theta - 1e-3) < opt.range > L(opt.theta + 1e-3)
+
+
+@pytest.mark.parametrize("model,zeta", [
+    (pl.LinearAero(0.0, 0.95), -1.0), (pl.LinearAero(0.0, 2.0), -1.0), (pl.LinearAero(1.0, 0.0), 0.2),
+    (pl.QuadraticAero(0.0, 2.0), -1.0), (pl.QuadraticAero(0.3, 3.0), -0.2),
+    (pl.QuadraticAero(3.0, 3.0), 0.2), (pl.QuadraticAero(0.0, 1.2), 0.0)], ids=str)
+def test_every_search_ends_with_an_answer_or_a_clear_error(model, zeta):
+    from projlib.errors import ConvergenceError
+    try:
+        opt = pl.optimum_angle(model, zeta)
+    except (NoLandingError, ConvergenceError) as exc:
+        assert "zeta" in str(exc) or "loop" in str(exc)
+    else:
+        assert math.isfinite(opt.range) and 0.0 <= opt.theta <= math.pi / 2
+        assert opt.evaluations < 1000
