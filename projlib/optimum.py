@@ -16,8 +16,6 @@ with drag and lift as well.
 import math
 from dataclasses import dataclass
 
-from scipy.optimize import brentq
-
 from . import flight as _fl
 from ._validate import check_real
 from .errors import ConvergenceError, NoLandingError, ParameterError
@@ -181,15 +179,51 @@ def _feasible_low(prob):
 
 def _solve_stationary(prob, a, b):
     """Root of dL/dp in [a, b] where the slope goes from + to -."""
+    costly = isinstance(prob.model, QuadraticAero)
     try:
-        p = brentq(prob.slope, a, b, xtol=_XTOL, rtol=_XTOL, maxiter=200)
+        return _secant_root(prob.slope, a, b, _XTOL if costly else 1e-15, early=costly)
     except _Infeasible as exc:
         raise NoLandingError(
             f"the range is largest next to launches that never come down to zeta "
             f"(near {math.degrees(exc.args[0]):.4g} deg): no finite optimum") from None
-    except (RuntimeError, ValueError) as exc:
-        raise ConvergenceError(f"the optimum-angle search failed: {exc}") from exc
-    return p
+
+
+def _secant_root(f, a, b, xtol=1e-15, early=False):
+    """Root of f in [a, b] (f(a) > 0 > f(b)) by the secant method, kept in the bracket.
+
+    Each step uses the last two iterates (bisection if it would leave the
+    bracket).  It stops once a step is below ``xtol``.  With ``early`` (for
+    costly slopes) it returns a new iterate without evaluating it once the
+    steps shrink superlinearly below 1e-7 rad: its error is then about the
+    product of the last two, ~1e-11 rad or less.
+    """
+    fa, fb = f(a), f(b)
+    if math.isnan(fa) or math.isnan(fb):
+        raise ConvergenceError("the optimum-angle search met an undefined slope")
+    if fa == 0.0:
+        return a
+    if fb == 0.0:
+        return b
+    x0, f0, x1, f1 = a, fa, b, fb
+    for _ in range(200):
+        p = x1 - f1 * (x1 - x0) / (f1 - f0) if f1 != f0 else 0.5 * (a + b)
+        if not a < p < b:
+            p = 0.5 * (a + b)
+        step = abs(p - x1)
+        if early and step <= 1e-7 * (1.0 + abs(p)) and step <= 0.01 * abs(x1 - x0):
+            return p
+        fp = f(p)
+        if math.isnan(fp):
+            raise ConvergenceError(
+                f"the optimum-angle search met an undefined slope at {math.degrees(p):.6g} deg")
+        if fp == 0.0 or step <= xtol * (1.0 + abs(p)) or b - a <= xtol:
+            return p
+        if (fp > 0.0) == (fa > 0.0):
+            a, fa = p, fp
+        else:
+            b, fb = p, fp
+        x0, f0, x1, f1 = x1, f1, p, fp
+    raise ConvergenceError("the optimum-angle search did not converge in 200 steps")
 
 
 def _bracket_from_guess(prob, p0, lo, hi):
@@ -466,21 +500,24 @@ def _result(prob, p, method):
             "some launch angles give flights that loop more than "
             f"{_fl.MAX_LOOPS} times before landing; the optimum cannot be certified "
             "(weak drag with strong lift)")
-    res = _boundary_value(prob, p)
-    if res is None:
-        raise NoLandingError(f"the optimum flight does not land at zeta = {prob.zeta:.6g}")
     if method in ("jump", "scan point"):
         raise ConvergenceError(
             f"the range is not smooth near {math.degrees(p):.6g} deg and no stationary "
             "point, edge or boundary explains its maximum there")
     w0, dw0 = prob.velocity(p)
-    if (isinstance(prob.model, QuadraticAero) and prob.model.eps_l > 0.0 and p in prob._cache
-            and not method.startswith("edge")):
+    res = None
+    if isinstance(prob.model, QuadraticAero) and prob.model.eps_l > 0.0 \
+            and not method.startswith("edge"):
+        # the search ran at SEARCH_RTOL: the reported flight is computed at RTOL
         try:
-            res = _fl.land(prob.model, w0, prob.zeta, dw0)     # the reported flight, at RTOL
+            res = _fl.land(prob.model, w0, prob.zeta, dw0)
             prob.evaluations += 1
         except NoLandingError:
-            pass          # a limit p -> 0+ (level flight at p = 0): keep it
+            res = None        # e.g. level flight at p = 0: its limit below
+    if res is None:
+        res = _boundary_value(prob, p)
+    if res is None:
+        raise NoLandingError(f"the optimum flight does not land at zeta = {prob.zeta:.6g}")
     theta = p if prob.gamma == 0.0 else math.atan2(w0.imag, w0.real)
     return Optimum(theta=theta, theta_deg=math.degrees(theta), range=float(res.x),
                    flight_time=float(res.T), psi=p, psi_deg=math.degrees(p),
