@@ -420,11 +420,6 @@ def optimum_angle(model, zeta=0.0, gamma=0.0):
         p = math.asin(1.0 / math.sqrt(2.0 - 2.0 * zeta))
         return _result(prob, p, "closed form (Eq. 10)")
     hi = HALF_PI
-    if zeta > 0.0 and prob.landing(HALF_PI) is None and not prob.loop_limited:
-        top = "" if prob.last_apex is None else f" {prob.last_apex:.6g}"
-        raise _fl.ZetaAboveApexError(
-            f"zeta must be below the highest reachable apex{top} of this model (a vertical "
-            f"launch), got {zeta:.6g}")
     try:
         return _local_optimum(prob, 0.0, hi)
     except (_Infeasible, ConvergenceError, NoLandingError, _NotSmooth) as exc:
@@ -435,6 +430,7 @@ def optimum_angle(model, zeta=0.0, gamma=0.0):
                 ) from None
             raise
         # a looping flight met on the way: search the whole interval
+    _check_reachable(prob)
     lo = _feasible_low(prob)
     best = _best_candidate(prob, _global_candidates(prob, lo, hi))
     if best is None and prob.loop_limited:
@@ -451,6 +447,15 @@ class _NotSmooth(Exception):
     """The local search met a flight whose range may not be smooth."""
 
 
+def _check_reachable(prob):
+    """ZetaAboveApexError if even a vertical launch peaks below zeta > 0."""
+    if prob.zeta > 0.0 and prob.landing(HALF_PI) is None and not prob.loop_limited:
+        top = "" if prob.last_apex is None else f" {prob.last_apex:.6g}"
+        raise _fl.ZetaAboveApexError(
+            f"zeta must be below the highest reachable apex{top} of this model (a vertical "
+            f"launch), got {prob.zeta:.6g}")
+
+
 def _local_optimum(prob, lo, hi):
     """Bracket the root of dL/dp from a first guess and solve it.
 
@@ -458,6 +463,8 @@ def _local_optimum(prob, lo, hi):
     and, as measured, for weak lift unless the flight dips before landing.
     """
     p0 = min(max(_initial_guess(prob.model, prob.zeta, prob.gamma), lo + 1e-3 * (hi - lo)), hi)
+    if prob.landing(p0) is None:
+        _check_reachable(prob)
     a, b = _bracket_from_guess(prob, p0, lo, hi)
     if a == b:   # a boundary, or the slope vanished exactly at a probe
         p, method = a, _classify_point(prob, a, lo, hi, "stationary point")
