@@ -48,6 +48,7 @@ import projlib as pl        # noqa: E402
 import baselines as B       # noqa: E402
 import reference as R       # noqa: E402
 from cases import CASES     # noqa: E402
+from widgets_bench import sweep  # noqa: E402
 
 RESULTS = os.path.join(HERE, "results")
 LATEST = os.path.join(RESULTS, "latest.json")
@@ -219,18 +220,6 @@ def bench_curve(args):
             "failed_points": len({e for e, _ in failed}), "failures": failed[:10]}
 
 
-def _sweep(control, n):
-    if getattr(control, "kind", "float") == "toggle":
-        return [control.options[k % len(control.options)] for k in range(n)]
-    values = []
-    for k in range(n):
-        x = control.min + (control.max - control.min) * k / (n - 1)
-        if control.step:
-            x = control.min + round((x - control.min) / control.step) * control.step
-        values.append(int(round(x)) if control.kind == "int" else round(x, 10))
-    return values
-
-
 def bench_explorers(args):
     """Median update time of each explorer over sweeps of each of its controls.
 
@@ -263,7 +252,7 @@ def bench_explorers(args):
             first = time.perf_counter() - t0
             # every control swept in turn from its minimum to its maximum, the
             # others at their defaults: states a user reaches by moving one slider
-            states = ([{**default, c.name: v} for c in ctl for v in _sweep(c, n_states)]
+            states = ([{**default, c.name: v} for c in ctl for v in sweep(c, n_states)]
                       if ctl else [default] * n_states)
             upd, render = [], []
             for st in states:

@@ -582,7 +582,8 @@ def figure2(n=201, step=0.05, eps_max=1.0):
 
 
 def _wrap(text, width):
-    words, lines, cur = text.split(), [], ""
+    """Split text into lines of at most ``width`` characters (at spaces)."""
+    words, lines, cur = str(text).split(), [], ""
     for w in words:
         if cur and len(cur) + 1 + len(w) > width:
             lines.append(cur)

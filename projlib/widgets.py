@@ -42,7 +42,7 @@ from .errors import ProjlibError
 from .flight import flight_range, trajectory
 from .models import LinearAero, QuadraticAero, Vacuum
 from .optimum import optimum_angle
-from .plotting import (DEG, T_OPT, LINEAR_COLOUR, OKABE_ITO, PALETTE, QUADRATIC_COLOUR,
+from .plotting import (_wrap, DEG, T_OPT, LINEAR_COLOUR, OKABE_ITO, PALETTE, QUADRATIC_COLOUR,
                        THETA_OPT_LABEL, CourseFigure, draw_velocity_triangle,
                        plot_trajectories, range_curve)
 
@@ -172,17 +172,6 @@ def _message(ax, text):
             va="center", fontsize=9, color=OKABE_ITO["vermillion"],
             bbox={"boxstyle": "round", "fc": "white", "ec": OKABE_ITO["vermillion"]},
             gid="message", zorder=10)
-
-
-def _wrap(text, width):
-    words, lines, cur = str(text).split(), [], ""
-    for w in words:
-        if cur and len(cur) + 1 + len(w) > width:
-            lines.append(cur)
-            cur = w
-        else:
-            cur = f"{cur} {w}".strip()
-    return lines + ([cur] if cur else [])
 
 
 def _f(x):
