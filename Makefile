@@ -15,12 +15,13 @@ OVERRIDES := $(VENV)/share/jupyter/lab/settings/overrides.json
 ALLOW_ROOT := $(if $(filter 0,$(shell id -u)),--allow-root,)
 NB ?= 06_runup
 
-.PHONY: help install lab present test lint notebooks figures bench clean distclean exercises release grade
+.PHONY: help install lab present test test-baseline lint notebooks figures bench clean distclean exercises release grade
 
 help:
 	@echo "make lab        open the course (notebooks/) in JupyterLab"
 	@echo "make present NB=06_runup   serve one lesson as a Voila app (code hidden) on 127.0.0.1"
 	@echo "make test       run all tests: library, nbval on lessons and exercises, the browser suite"
+	@echo "make test-baseline   nbval on lessons and keys with numpy's baseline kernels (part of make test)"
 	@echo "make lint       ruff (pyflakes, bugbear, pyupgrade, isort; pyproject [tool.ruff])"
 	@echo "make notebooks  re-execute notebooks/*.ipynb in place (store fresh outputs)"
 	@echo "make figures    write the paper's figures to figures/ (PNG and SVG)"
@@ -61,7 +62,18 @@ test: install
 		echo "no notebooks/*.ipynb yet: nbval skipped"; \
 	fi
 	$(BIN)/python -m pytest --nbval --nbval-current-env exercises/source exercises/student
+	$(MAKE) --no-print-directory test-baseline
 	$(BIN)/python -m pytest -m browser tests/browser
+
+# The lessons and answer keys again on numpy's baseline kernels (every SIMD group numpy
+# dispatches at run time switched off), as on a CPU without them: a printed digit that
+# depends on the processor fails here, on the developer's own machine, not on a student's.
+NPY_DISPATCHED = $(shell $(BIN)/python -c "import numpy._core._multiarray_umath as m; print(' '.join(m.__cpu_dispatch__))")
+test-baseline: install
+	NPY_DISABLE_CPU_FEATURES="$(NPY_DISPATCHED)" $(BIN)/python -c "import numpy._core._multiarray_umath as m; \
+		on = [f for f in m.__cpu_dispatch__ if m.__cpu_features__.get(f)]; assert not on, on; \
+		print('numpy baseline kernels only:', ' '.join(m.__cpu_baseline__), '(off: $(NPY_DISPATCHED))')"
+	NPY_DISABLE_CPU_FEATURES="$(NPY_DISPATCHED)" $(BIN)/python -m pytest --nbval --nbval-current-env notebooks exercises/source
 
 lint: $(STAMP)
 	$(BIN)/ruff check projlib tests benchmarks
