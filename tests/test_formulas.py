@@ -60,6 +60,7 @@ def integrate_eq9(alpha, beta, theta):
 
 # ------------------------------------------------------------------ vacuum
 def test_vacuum_optimum_is_45_degrees_on_level_ground():
+    # atan2(1, sqrt(1)) with sqrt(1) = 1 exactly: libm's correctly rounded pi/4, = math.pi / 4
     assert formulas.vacuum_optimum_angle(0.0) == math.pi / 4
 
 
@@ -85,6 +86,7 @@ def test_vacuum_optimum_maximizes_the_range_numerically(zeta):
 
 
 def test_vacuum_optimum_at_zeta_one_half_is_vertical_with_zero_range():
+    # sqrt(1 - 1) = 0 exactly, and atan2(1, 0) = pi/2 is a special value (C99 Annex F)
     assert formulas.vacuum_optimum_angle(0.5) == math.pi / 2
     assert formulas.vacuum_max_range(0.5) == 0.0
     assert formulas.vacuum_range(math.pi / 2, 0.5) == pytest.approx(0.0, abs=1e-16)
@@ -149,8 +151,9 @@ def test_scalar_input_gives_python_floats_and_arrays_give_arrays():
         assert type(value) is float
     grid = np.linspace(0.1, 1.5, 7)
     assert formulas.lift_only_range(0.3, grid).shape == (7,)
-    np.testing.assert_array_equal(formulas.lift_only_range(0.3, grid),
-                                  [formulas.lift_only_range(0.3, th) for th in grid])
+    # a 7-element array and 0-d calls may take different numpy SIMD paths: equal to rounding
+    np.testing.assert_allclose(formulas.lift_only_range(0.3, grid),
+                               [formulas.lift_only_range(0.3, th) for th in grid], rtol=1e-14, atol=0)
 
 
 # --------------------------------------------------------------- lift alone
@@ -184,6 +187,7 @@ def test_lift_only_matches_mpmath_to_near_full_precision(beta, theta):
 
 def test_lift_only_without_lift_is_the_vacuum():
     theta = np.linspace(0.0, math.pi / 2, 51)
+    # beta = 0: T = 2 * (sin(theta)/1 + 0 * ...), the same np.sin on an equal array: same bits
     np.testing.assert_array_equal(formulas.lift_only_flight_time(0.0, theta), 2 * np.sin(theta))
     np.testing.assert_allclose(formulas.lift_only_range(0.0, theta), np.sin(2 * theta),
                                rtol=0, atol=2.3e-16)
@@ -204,6 +208,7 @@ def test_lift_only_tiny_beta_has_no_cancellation(theta):
 
 
 def test_grazing_launch_with_weak_lift_has_no_flight():
+    # sin(0) = 0 exactly in every kernel (Annex F), and T, L are products with it
     assert formulas.lift_only_flight_time(0.5, 0.0) == 0.0
     assert formulas.lift_only_range(0.5, 0.0) == 0.0
     assert formulas.lift_only_flight_time(0.5, 1e-9) == pytest.approx(2e-9 / 0.5, rel=1e-8)
@@ -269,9 +274,10 @@ def test_lift_alone_optimum_matches_eq16_by_numerical_maximization(beta):
 
 @pytest.mark.parametrize("beta", [1.0, 1.0 + 1e-9, 1.5, 10.0, 1000.0])
 def test_lift_alone_optimum_is_exactly_zero_for_beta_at_least_one(beta):
-    assert formulas.lift_only_optimum_angle(beta) == 0.0
+    assert formulas.lift_only_optimum_angle(beta) == 0.0     # the beta >= 1 branch returns 0.0
     theta = np.linspace(0.0, math.pi / 2, 2001)
     ranges = formulas.lift_only_range(beta, theta)
+    # neighbours differ by >= 1e-6 relative (beta = 1000), far above any CPU's last bits
     assert np.argmax(ranges) == 0
     assert np.all(np.diff(ranges) < 0)
 
@@ -310,7 +316,7 @@ def mp_cohen(eps):
 
 
 def test_cohen_angle_is_45_degrees_without_drag():
-    assert formulas.cohen_angle(0.0) == math.pi / 4
+    assert formulas.cohen_angle(0.0) == math.pi / 4        # the eps_d == 0 branch returns pi/4
 
 
 def test_cohen_angle_is_accurate_for_tiny_drag():

@@ -58,7 +58,7 @@ def test_fast_optimum_equals_the_general_and_the_global_search(a, b, z, g):
     if model.negligible_air(z, g):      # the vacuum's closed form answers first
         assert abs(opt.psi - p) <= 1e-15
     else:
-        assert opt.psi == p and opt.evaluations == got[2]
+        assert opt.psi == p and opt.evaluations == got[2]     # the same fast path, same inputs
 
 
 @pytest.mark.parametrize("a,b,z,g", [(1.0, 0.0, 0.0, 0.0), (0.4, 0.2, -0.3, 0.0),
@@ -71,7 +71,7 @@ def test_fast_optimum_takes_a_few_flights_and_its_landing_is_the_flights_own(a, 
     assert opt.method == "stationary point" and opt.evaluations <= 7
     w0 = complex(g + math.cos(opt.psi), math.sin(opt.psi))
     walk = _linear.land_linear(a, b, w0, z, 1j * (w0 - g))
-    assert walk.dips == 0
+    assert walk.dips == 0          # no loops: y has no lowest point before landing
     assert opt.flight_time == pytest.approx(walk.T, rel=1e-15)
     assert opt.range == pytest.approx(walk.x, rel=1e-15)
     assert abs(walk.slope) <= 1e-15 * (1.0 + abs(walk.x))
@@ -112,6 +112,7 @@ def test_subnormal_lift_flies_as_in_vacuum_without_a_math_error(beta):
     for alpha, zeta in ((0.0, 0.0), (1e-300, -0.2)):
         model = pl.LinearAero(alpha, beta)
         for theta in (0.0, 0.3):
+            # air below rounding: land_linear calls the vacuum's own land_vacuum (same bits)
             assert pl.flight_range(model, theta, zeta) == pl.flight_range(pl.Vacuum(), theta, zeta)
     assert pl.optimum_angle(pl.LinearAero(0.0, beta)).theta == pytest.approx(math.pi / 4, abs=1e-15)
 
@@ -133,6 +134,11 @@ def one_by_one(model, thetas, zeta):
     return np.array(out)
 
 
+def apex_gap(model, theta, zeta):
+    w0 = complex(math.cos(theta), math.sin(theta))
+    return abs(_linear.land_linear(model.alpha, model.beta, w0, zeta).apex_y - zeta)
+
+
 @settings(max_examples=30)
 @given(a=st.one_of(st.just(0.0), st.floats(0.0, 2.0), st.floats(2.0, 200.0)),
        b=st.one_of(st.just(0.0), st.floats(0.0, 1.5)),
@@ -144,7 +150,10 @@ def test_vectorised_ranges_equal_one_flight_per_angle(a, b, z):
     th = np.linspace(0.0, math.pi / 2, 37)
     got = curves.range_curve(model, th, z)
     want = one_by_one(model, th, z)
-    np.testing.assert_array_equal(np.isnan(got), np.isnan(want))
+    # numpy kernels and scalar math may decide a landing differently only where the apex is
+    # within rounding of zeta
+    differ = np.isnan(got) != np.isnan(want)
+    assert all(apex_gap(model, t, z) <= 1e-12 * (1.0 + abs(z)) for t in th[differ])
     ok = ~np.isnan(want)
     # both are within 1.1e-14 of mpmath (1452 flights, measured): x near 0 in absolute terms
     np.testing.assert_allclose(got[ok], want[ok], rtol=3e-14, atol=3e-15)
