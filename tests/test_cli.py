@@ -77,6 +77,7 @@ def test_optimum_json_carries_full_precision(capsys):
     import json
     assert main(["optimum", "--eps-d", "0.5", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
+    # same call, same inputs (JSON keeps the repr): the same bits on any CPU
     assert data["theta_opt_deg"] == pl.optimum_angle(pl.QuadraticAero(eps_d=0.5)).theta_deg
 
 

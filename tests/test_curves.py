@@ -21,6 +21,8 @@ def test_range_curve_deg_equals_flight_range_and_is_read_only():
 def test_range_curve_marks_angles_that_never_reach_zeta_with_nan():
     x, L = curves.range_curve_deg(pl.Vacuum(), 0.3, 91)
     apex = np.sin(np.radians(x)) ** 2 / 2
+    # a mask, not values: the grid angle nearest apex = 0.3 (50.8 deg) is 51 deg, 0.002
+    # away, so no CPU's last bits can flip an entry
     assert np.array_equal(np.isnan(L), apex < 0.3)
 
 
@@ -30,7 +32,7 @@ def test_a_second_call_with_the_same_arguments_is_served_from_the_cache():
     first = curves.optimum_or_message(model)
     assert curves.optimum_or_message(model) is first
     assert curves.optimum_or_message.cache_info().hits == 1
-    assert first.theta == pl.optimum_angle(model).theta
+    assert first.theta == pl.optimum_angle(model).theta     # same call, same inputs: same bits
 
 
 def test_optimum_or_message_returns_the_reason_when_there_is_no_optimum():
@@ -56,6 +58,7 @@ def test_numerical_optima_lists_the_failures_instead_of_hiding_them():
 
     betas = [0.0, 0.5, 1.5]          # beta = 0: the apex 0.5 is below zeta = 0.6
     xs, ys, failures = curves.numerical_optima(lambda b: pl.LinearAero(beta=b), betas, 0.6)
+    # the betas are copies of the inputs, not computed
     assert [v for v, _ in failures] == [b for b in betas if fails(b)]
     assert failures[0][0] == 0.0 and "zeta" in failures[0][1]
     assert list(xs) == [b for b in betas if not fails(b)]
@@ -67,7 +70,7 @@ def test_angle_losses_are_the_relative_range_lost_off_the_optimum():
     info = curves.angle_losses(model, 0.0, (-2.0, 2.0), opt)
     for d in (-2.0, 2.0):
         th, L, loss = info["losses"][d]
-        assert th == opt.theta_deg + d
+        assert th == opt.theta_deg + d          # the same one IEEE addition as angle_losses
         assert loss == pytest.approx(100 * (1 - pl.flight_range(model, math.radians(th)) / opt.range))
         assert loss > 0
 

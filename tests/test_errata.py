@@ -86,5 +86,6 @@ def test_entry17_where_the_bending_changes_sign(r_root, law):
     c2 = [lesson_tools.taylor_coefficients(lambda e, r=r: angle_of(e, r), h=0.01, degree=4,
                                            angle0=math.pi / 4)[2] for r in (0.0, 1.0, 2.0)]
     root = max(np.roots(np.polyfit([0.0, 1.0, 2.0], c2, 2)).real)
+    # roots 1.82137 and 2.65637: 1.3e-4 from a rounding edge, far beyond last-bit changes
     assert f"{root:.3f}" == r_root
     on_page(f"r = {r_root}")

@@ -76,6 +76,7 @@ def test_linearized_closed_form_equals_numerical_integration_of_eq9(a, b, th, z)
 
 
 def test_linearized_without_drag_or_lift_is_vacuum():
+    # LinearAero(0, 0) calls the vacuum's own land_vacuum: same call, same bits on any CPU
     assert pl.flight_range(pl.LinearAero(0, 0), 0.4, -0.2) == pl.flight_range(pl.Vacuum(), 0.4, -0.2)
 
 
@@ -116,6 +117,8 @@ def test_grazing_launch_lands_after_a_tiny_flight():
 
 
 def test_horizontal_launch_with_weak_lift_lands_at_once():
+    # 0.0 exactly: y(0) = 0 exactly (t = 0 in Eq. 9), and brentq returns the bracket end t = 0
+    # where its function is exactly 0 (scalar IEEE arithmetic, no numpy kernel)
     assert pl.flight_time(pl.LinearAero(0.1, 0.5), 0.0) == 0.0
 
 
@@ -170,7 +173,7 @@ def test_linearized_landing_is_on_zeta_and_descending(a, b, th, z):
 def test_trajectory_records_the_apex():
     tr = pl.trajectory(pl.QuadraticAero(0.4), 0.9)
     assert tr.apex_y == pytest.approx(tr.y.max(), abs=1e-4)
-    assert tr.y[-1] == 0.0 and tr.x[-1] == tr.range
+    assert tr.y[-1] == 0.0 and tr.x[-1] == tr.range     # trajectory copies zeta and the range there
     assert tr.landing_angle > 0.9  # drag makes the descent steeper than the launch
 
 
@@ -238,6 +241,7 @@ def test_speed_scales_the_landing_height_cap():
     # zeta <= 0.5 speed^2 (the vacuum apex of a vertical launch at that speed)
     tr = pl.trajectory(pl.Vacuum(), 1.0, zeta=0.6, speed=2.0)
     assert tr.apex_y == pytest.approx(2.0 * math.sin(1.0) ** 2, rel=1e-15)   # 1.42
+    # 1.4161 is far from a rounding edge; y[-1] is a copy of zeta
     assert round(tr.apex_y, 2) == 1.42 and tr.y[-1] == 0.6
     with pytest.raises(ParameterError, match=r"zeta must be in \[-1000, 2\]"):
         pl.flight_range(pl.Vacuum(), 1.0, zeta=2.1, speed=2.0)

@@ -271,12 +271,15 @@ def test_row_8_a_flight_of_95_dips_is_followed_to_its_landing():
         x = pl.flight_range(Q(eps_d, eps_l), theta, zeta)
     assert x == pytest.approx(reference_landing(eps_d, eps_l, theta, zeta), rel=1e-9)
     assert x == pytest.approx(309.97, abs=0.01)
+    # a count, but safe: every dip bottom is >= 0.0019 above zeta (solve_ivp), far beyond the
+    # touch tolerance, so last-bit changes of the steps cannot add or lose one
     assert _land(Q(eps_d, eps_l), complex(math.cos(theta), math.sin(theta)), zeta).dips == 95
 
 
 def test_row_8_a_flight_too_long_to_follow_gives_up_without_saying_never():
     from projlib.flight import _land
     res = _land(Q(0.002, 1.3), complex(math.cos(0.8), math.sin(0.8)), -0.77, max_steps=1000)
+    # the budget sets the count, not step-size control: the flight needs ~5300 steps to land
     assert res.status is pl._landing.Status.LOOP_LIMIT and res.steps == 1001
     with pytest.raises(pl.errors.TooManyLoopsError, match="gave up.*may still land"):
         raise res.error()
@@ -301,6 +304,7 @@ def test_row_5_strong_lift_above_the_launch_is_answered_quickly():
     model = Q(0.1, 5.0)
     with time_limit():
         opt = pl.optimum_angle(model, 0.2)
+    # theta = 0 is the search interval's end, returned as the literal 0.0, not computed
     assert opt.theta == 0.0 and opt.method is pl.Method.BOUNDARY_GROUND
     assert opt.range == pytest.approx(pl.flight_range(model, 0.0, 0.2), rel=1e-12)
     assert opt.range == pytest.approx(0.013408712468555, rel=1e-9)
@@ -389,13 +393,14 @@ def test_row_12_messages_show_the_value_at_full_precision(call, shown):
 
 
 def test_row_13_numpy_scalars_of_every_width_and_0d_arrays_are_reals():
+    # zeta is the exact rational of the shortest repr '-0.3' on both sides
     assert perturbation.series(zeta=np.float32(-0.3)).zeta == perturbation.series(zeta=-0.3).zeta
     for kind in (np.float16, np.float32, np.float64, np.longdouble):
         angle = min(float(kind(math.pi / 2)), math.pi / 2)     # float16 rounds below pi/2
         assert pl.flight_range(pl.Vacuum(), kind(math.pi / 2)) == pytest.approx(
             formulas.vacuum_range(angle), abs=1e-15)
         assert formulas.vacuum_range(kind(0.5)) == pytest.approx(math.sin(float(kind(0.5)) * 2))
-    assert formulas.cohen_angle(np.array(0.5)) == formulas.cohen_angle(0.5)
+    assert formulas.cohen_angle(np.array(0.5)) == formulas.cohen_angle(0.5)   # same float in: same math
     for bad in (True, np.bool_(False), np.array([0.5])):
         with pytest.raises(ParameterError):
             formulas.cohen_angle(bad)
@@ -410,7 +415,7 @@ def test_row_14_high_order_series_at_a_landing_height_is_fast():
 
 def test_row_15_one_gamma_range_for_runup_and_optimum():
     from projlib._limits import GAMMA_MAX, ZETA_MIN
-    assert runup.GAMMA_MAX == GAMMA_MAX and runup.ZETA_MIN == ZETA_MIN
+    assert runup.GAMMA_MAX == GAMMA_MAX and runup.ZETA_MIN == ZETA_MIN    # constants, re-exported
     for call in (lambda g: runup.optimum(g), lambda g: pl.optimum_angle(pl.Vacuum(), gamma=g)):
         with pytest.raises(ParameterError, match="gamma must be in \\[0, 1000\\]"):
             call(1000.0000000000001)
@@ -487,6 +492,7 @@ def test_negligible_air_gives_the_vacuum_optimum(model, zeta, gamma):
     a search that fails on the hair-thin feasible range near zeta = 1/2 (sweep)."""
     got = pl.optimum_angle(model, zeta, gamma)
     vac = pl.optimum_angle(pl.Vacuum(), zeta, gamma)
+    # both take the same closed form: asin(1/sqrt(2 - 2 zeta)) or runup.optimum(gamma, zeta).psi
     assert got.psi == vac.psi
     assert got.range == pytest.approx(vac.range, rel=1e-15)
 

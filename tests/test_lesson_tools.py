@@ -40,6 +40,8 @@ def test_paper_method_returns_the_grid_angle_nearest_the_optimum():
     grid = lesson_tools.PAPER_GRID
     assert len(ranges) == 51 and np.all(np.isfinite(ranges))
     assert abs(best - true) <= math.pi / 200 + 1e-12           # half a 1.8 degree step
+    # both pick a grid entry; the optimum is 0.23 steps from the nearest and the top two
+    # ranges differ by 5e-4: no last-bit change can move either choice
     assert best == grid[np.argmin(np.abs(grid - true))]
 
 
@@ -65,7 +67,7 @@ def test_the_jumps_of_eq15_are_where_beta_t_is_half_pi():
                                  *bracket, xtol=1e-14))
              for bracket in ((1e-3, 0.5), (1.0, math.pi / 2))]
     assert lesson_tools.eq15_jump_angles_deg(beta) == pytest.approx(found, abs=1e-9)
-    assert lesson_tools.eq15_jump_angles_deg(0.7) == []
+    assert lesson_tools.eq15_jump_angles_deg(0.7) == []     # 1/(sqrt(2) 0.7) = 1.01 > 1: no jump
 
 
 def test_taylor_coefficients_reproduce_a_cubic_exactly_and_eq13_to_second_order():

@@ -21,11 +21,11 @@ def test_models_are_frozen():
 def test_coefficients_are_stored_as_plain_floats():
     m = pl.LinearAero(alpha=np.float64(0.25), beta=1)
     assert type(m.alpha) is float and type(m.beta) is float
-    assert m.r == 4.0
+    assert m.r == 4.0          # 1 / 0.25: one exact IEEE division
 
 
 def test_lift_to_drag_ratio_without_drag_is_infinite():
-    assert pl.LinearAero(0.0, 0.3).r == math.inf
+    assert pl.LinearAero(0.0, 0.3).r == math.inf      # both returned by the alpha == 0 branch
     assert pl.LinearAero(0.0, 0.0).r == 0.0
 
 

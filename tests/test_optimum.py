@@ -118,7 +118,7 @@ def test_lift_alone_numerical_optimum_equals_eq16(beta):
 @pytest.mark.parametrize("beta", [1.0, 1.2, 2.0, 4.0])
 def test_lift_alone_optimum_is_exactly_zero_from_beta_1_erratum_6(beta):
     opt = pl.optimum_angle(pl.LinearAero(0.0, beta))
-    assert opt.theta == 0.0
+    assert opt.theta == 0.0          # the search interval's end, the literal 0.0
     assert opt.method.boundary
     # the theta -> 0 flight: one full loop for beta > 1, half a turn at beta = 1
     want = math.pi if beta == 1.0 else 2 * math.pi / beta ** 2
@@ -135,7 +135,7 @@ def test_quadratic_lift_agrees_with_eq16_within_a_fraction_of_a_degree_erratum_1
 
 def test_quadratic_lift_optimum_reaches_zero_at_eps_l_1():
     assert 0.0 < math.degrees(theta_opt(pl.QuadraticAero(0.0, 0.999))) < 2.0
-    assert theta_opt(pl.QuadraticAero(0.0, 1.05)) == 0.0
+    assert theta_opt(pl.QuadraticAero(0.0, 1.05)) == 0.0     # the interval's end, the literal 0.0
 
 
 # --- combined and landing heights ----------------------------------------------------
@@ -194,7 +194,7 @@ def test_paper_shot_put_angles_are_29_to_33_degrees_erratum_14():
 def test_paper_long_jump_angles_are_inside_20_to_25_degrees():
     angles = [math.degrees(theta_opt(pl.Vacuum(), -0.3, g)) for g in (1.4, 1.6, 1.8)]
     assert all(20.0 < a < 25.0 for a in angles)
-    assert angles == sorted(angles, reverse=True)
+    assert angles == sorted(angles, reverse=True)     # the same floats reordered; ~1 deg apart
 
 
 def test_runup_combines_with_drag():

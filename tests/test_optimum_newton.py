@@ -123,7 +123,7 @@ def test_warm_curve_equals_the_cold_curve():
     eps = [0.01 * k for k in range(1, 41)]
     curves.cache_clear()
     xs, ys, fails = curves.numerical_optima(lambda e: pl.QuadraticAero(eps_d=e), eps)
-    assert not fails and list(xs) == eps
+    assert not fails and list(xs) == eps        # xs are copies of the inputs
     cold = [pl.optimum_angle(pl.QuadraticAero(eps_d=e)).theta_deg for e in eps]
     assert max(abs(a - b) for a, b in zip(ys, cold)) <= math.degrees(1e-12)
     xs, thetas, flights = [], [], []

@@ -58,7 +58,7 @@ def test_figure1_has_eq13_solid_diamonds_cohen_broken_and_circles(figs):
 def test_figure1_curves_are_smooth_and_equal_the_closed_forms(figs):
     lines = lines_by_gid(figs["figure1"])
     x, y = xy(lines["eq13"])
-    assert len(x) >= 100 and x[0] == 0.0 and x[-1] == 1.0
+    assert len(x) >= 100 and x[0] == 0.0 and x[-1] == 1.0     # linspace sets both ends exactly
     assert np.allclose(y, [math.degrees(formulas.perturbation_optimum_angle(a, 0.0)) for a in x],
                        rtol=0, atol=1e-12)
     x, y = xy(lines["cohen"])
@@ -161,7 +161,7 @@ def test_figure4_velocity_triangle_is_drawn_to_scale(figs):
     opt = runup.optimum(0.6, -0.3)
     u, v = runup.launch_velocity(0.6, opt.psi)
     tri = fig.drawn["triangle"]
-    assert (tri["u"], tri["v"]) == (u, v)
+    assert (tri["u"], tri["v"]) == (u, v)       # same call, same inputs: the same bits
     assert tri["speed"] == pytest.approx(runup.launch_speed(0.6, opt.theta), rel=1e-12)
     texts = {t.get_text() for ax in fig.axes for t in ax.texts}
     for symbol in (r"$V$", r"$w$", r"$\psi$", r"$\theta$", r"$q_i$"):
@@ -199,7 +199,7 @@ def test_figure5_data_equal_runup_optimum(figs):
         assert g[0] == pytest.approx(0.01) and g[-1] == pytest.approx(100.0)
         for k in (0, len(g) // 2, len(g) - 1):
             opt = runup.optimum(float(g[k]), z)
-            assert th[k] == opt.theta_deg and ps[k] == opt.psi_deg
+            assert th[k] == opt.theta_deg and ps[k] == opt.psi_deg     # the figure's own call
 
 
 # ------------------------------------------------------------------ all figures
@@ -254,12 +254,13 @@ def test_plot_trajectories_draws_each_flight_and_the_optimum():
     for th in thetas:
         line = lines[f"flight_{math.degrees(th):.4g}"]
         tr = pl.trajectory(model, th)
+        # the plot draws this same trajectory call: the same bits
         assert np.array_equal(line.get_xdata(), tr.x) and np.array_equal(line.get_ydata(), tr.y)
     opt = pl.optimum_angle(model)
     best = lines["optimum_flight"]
     assert best.get_linestyle() == "--"
     assert best.get_xdata()[-1] == pytest.approx(opt.range, rel=1e-12)
-    assert curves.optimum_or_message(model).theta == opt.theta       # what was drawn
+    assert curves.optimum_or_message(model).theta == opt.theta       # what was drawn: same call
     assert f"{opt.theta_deg:.2f}" in " ".join(legend_texts(ax))
 
 
@@ -276,7 +277,7 @@ def test_plot_range_curve_marks_the_optimum_and_the_2_and_5_degree_losses():
     ax = plotting.plot_range_curve(model, n=91)
     lines = {ln.get_gid(): ln for ln in ax.lines if ln.get_gid()}
     opt = pl.optimum_angle(model)
-    assert lines["optimum"].get_xdata()[0] == opt.theta_deg
+    assert lines["optimum"].get_xdata()[0] == opt.theta_deg      # same call, same inputs
     x, y = xy(lines["range"])
     assert np.allclose(y, [pl.flight_range(model, math.radians(t)) for t in x], rtol=1e-12)
     for d in (2.0, 5.0):

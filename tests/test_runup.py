@@ -73,7 +73,7 @@ def test_launch_speed_decreases_with_the_initial_angle():
 
 
 def test_reachable_initial_angles_end_at_atan_of_one_over_gamma():
-    assert runup.max_launch_angle(0.0) == HALF_PI
+    assert runup.max_launch_angle(0.0) == HALF_PI       # atan2(1, 0): a special value, pi/2
     assert math.degrees(runup.max_launch_angle(1.0)) == pytest.approx(45.0)
     for gamma in [0.5, 1.0, 3.0]:
         assert runup.launch_angle(gamma, HALF_PI) == pytest.approx(runup.max_launch_angle(gamma))
@@ -236,7 +236,7 @@ def test_without_run_up_the_optimum_is_the_vacuum_angle_sin_theta_1_over_sqrt_2_
     expected = math.asin(1 / math.sqrt(2 - 2 * zeta))
     assert opt.method == "vacuum-limit"
     assert opt.theta == pytest.approx(expected, rel=1e-15)
-    assert opt.psi == opt.theta
+    assert opt.psi == opt.theta          # theta is psi copied when gamma = 0
     assert math.cos(opt.psi) ** 2 == pytest.approx((1 - 2 * zeta) / (2 - 2 * zeta), rel=1e-14)
     # and a tiny run-up changes it continuously
     assert runup.optimum(1e-12, zeta).psi == pytest.approx(opt.psi, abs=1e-11)
@@ -298,7 +298,7 @@ def test_the_result_is_a_frozen_record_of_plain_floats():
     assert opt.psi_deg == pytest.approx(math.degrees(opt.psi))
     assert opt.speed == pytest.approx(runup.launch_speed(0.6, opt.theta), rel=1e-14)
     assert opt.flight_time == pytest.approx(runup.flight_time_for_psi(0.6, opt.psi, -0.3), rel=1e-14)
-    assert (opt.gamma, opt.zeta) == (0.6, -0.3)
+    assert (opt.gamma, opt.zeta) == (0.6, -0.3)          # copies of the inputs
     with pytest.raises(dataclasses.FrozenInstanceError):
         opt.psi = 0.0
 
@@ -399,7 +399,7 @@ def test_vacuum_runup_fast_path_equals_the_general_search(gamma, zeta, monkeypat
     """Vacuum with a run-up answers from the cubic (one flight); the general
     search, with the fast path switched off, finds the same maximum."""
     fast = pl.optimum_angle(pl.Vacuum(), zeta=zeta, gamma=gamma)
-    assert fast.evaluations == 1
+    assert fast.evaluations == 1         # the literal count of the closed form's one flight
     monkeypatch.setattr(pl.Vacuum, "exact_optimum", lambda self, z, g, guess: None)
     slow = pl.optimum_angle(pl.Vacuum(), zeta=zeta, gamma=gamma)
     assert slow.evaluations > 1

@@ -45,7 +45,7 @@ def test_humid_air_is_lighter_than_dry_air_by_the_vapour_partial_pressure():
 
 
 def test_gravity_default_and_wgs84_latitude_formula():
-    assert sports.Air().g == 9.80665
+    assert sports.Air().g == 9.80665           # the default, copied
     assert sports.gravity(0.0) == pytest.approx(9.7803253359, abs=1e-10)      # WGS84 equator
     assert sports.gravity(90.0) == pytest.approx(9.8321849378, abs=1e-9)      # WGS84 pole
     assert sports.gravity(45.0, 1000.0) < sports.gravity(45.0, 0.0)
@@ -129,7 +129,7 @@ def test_shot_put_eps_d_and_zeta_by_hand():
     assert d.k == pytest.approx(0.5 * 1.225 * 0.47 * math.pi * 0.06 ** 2, rel=1e-6)
     assert d.eps_d == pytest.approx(0.0085832, rel=1e-4)
     assert d.zeta == pytest.approx(-2.1 * 9.80665 / 13.7 ** 2, rel=1e-6)    # -0.10973
-    assert d.eps_l == 0.0
+    assert d.eps_l == 0.0          # C_L = 0: 0 times finite factors is exactly 0
 
 
 def test_golf_eps_d_and_eps_l_with_spin_by_hand():
@@ -159,13 +159,14 @@ def test_shuttlecock_eps_d_by_hand_is_large():
 
 
 def test_spin_zero_means_no_lift_and_spin_without_a_relation_is_refused():
-    assert sports.dimensionless("baseball (batted)", spin=0.0).eps_l == 0.0
+    assert sports.dimensionless("baseball (batted)", spin=0.0).eps_l == 0.0     # C_L = 0 exactly
     with pytest.raises(ParameterError, match="spin"):
         sports.dimensionless("table-tennis ball", spin=1000.0)
     with pytest.raises(ParameterError, match="spin"):
         sports.dimensionless("baseball (batted)", spin=-30000.0)
     # topspin is backspin's lift reversed
     top = sports.dimensionless("baseball (batted)", spin=-1500.0)
+    # C_L is copysign(C_L(|spin|), spin) and the rest products: an exact negation
     assert top.eps_l == -sports.dimensionless("baseball (batted)", spin=1500.0).eps_l < 0.0
 
 
@@ -329,7 +330,7 @@ def test_csv_of_a_trajectory_round_trips_the_numbers():
     f = sports.flight("golf ball (driver)", spin=2686.0, n=21)
     rows = list(csv.reader(io.StringIO(sports.to_csv(f))))
     assert rows[0] == ["t_s", "x_m", "y_m", "u_mps", "v_mps"] and len(rows) == 22
-    assert float(rows[-1][1]) == f.range
+    assert float(rows[-1][1]) == f.range       # repr round-trips; x[-1] and range: one same product
 
 
 def test_csv_of_an_optimum_table(tmp_path):
@@ -338,7 +339,7 @@ def test_csv_of_an_optimum_table(tmp_path):
     text = sports.to_csv(rows, path)
     assert path.read_text() == text
     back = list(csv.DictReader(io.StringIO(text)))
-    assert float(back[1]["eps_d"]) == rows[1]["eps_d"]
+    assert float(back[1]["eps_d"]) == rows[1]["eps_d"]       # repr round-trips exactly
     one = sports.to_csv(sports.optimum("shot put (men)"))
     assert "angle_deg" in one.splitlines()[0] and "gamma" in one.splitlines()[0]
 
@@ -369,9 +370,9 @@ def test_sports_imports_no_plotting():
 def test_json_of_a_trajectory_and_of_an_optimum():
     f = sports.flight("baseball (batted)", spin=2000.0, n=7)
     data = json.loads(sports.to_json(f))
-    assert data["x_m"] == f.x.tolist() and data["range_m"] == f.range
+    assert data["x_m"] == f.x.tolist() and data["range_m"] == f.range     # JSON keeps the repr
     rows = json.loads(sports.to_json([sports.optimum("long jump")]))
-    assert rows[0]["angle_deg"] == sports.optimum("long jump").angle_deg
+    assert rows[0]["angle_deg"] == sports.optimum("long jump").angle_deg  # same call, same inputs
     with pytest.raises(ParameterError, match="SIFlight"):
         sports.to_json([1.0])
 

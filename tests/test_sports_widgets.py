@@ -32,7 +32,7 @@ def test_explorer_follows_the_dropdown_and_sets_no_image_tooltip():
     assert ex.image.value[:4] == b"\x89PNG"
     assert not ex.image.tooltip                    # a tooltip breaks the Image view (DESIGN 5)
     ex.sport.value = "long jump"
-    assert ex.controls["speed"].value == sports.PRESETS["long jump"].speed
+    assert ex.controls["speed"].value == sports.PRESETS["long jump"].speed     # a copy
     assert ex.controls["spin"].disabled
     assert ex.result["gamma"] == pytest.approx(sports.PRESETS["long jump"].gamma)
     ex.controls["altitude"].value = 2000.0

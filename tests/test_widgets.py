@@ -62,9 +62,10 @@ def gid_line(fig, gid):
 def test_vacuum_update_marks_the_eq10_optimum():
     fig = W.new_figure("vacuum")
     s = W.update_vacuum(fig, theta_deg=30.0, zeta=-0.3)
+    # same call, same inputs (here and below): the same bits on any CPU
     assert s["theta_opt_deg"] == math.degrees(formulas.vacuum_optimum_angle(-0.3))
     assert s["range"] == pytest.approx(formulas.vacuum_range(math.radians(30), -0.3), rel=1e-12)
-    assert gid_line(fig, "optimum").get_xdata()[0] == s["theta_opt_deg"]
+    assert gid_line(fig, "optimum").get_xdata()[0] == s["theta_opt_deg"]     # the value drawn
 
 
 def test_vacuum_update_explains_a_launch_that_cannot_reach_zeta():
@@ -79,13 +80,14 @@ def test_drag_update_moves_the_current_point_along_the_chosen_model():
         expected = pl.optimum_angle(cls(0.75)).theta_deg
         assert s["theta_opt_deg"] == pytest.approx(expected, abs=1e-9)
         current = gid_line(fig, "current")
+        # the point drawn is the input and the reported value; Cohen: same call, same input
         assert (current.get_xdata()[0], current.get_ydata()[0]) == (0.75, s["theta_opt_deg"])
         assert s["cohen_deg"] == math.degrees(formulas.cohen_angle(0.75))
 
 
 def test_lift_update_uses_eq16_and_reports_the_flat_maximum():
     s = W.update_lift(None, beta=0.4)
-    assert s["theta_opt_deg"] == math.degrees(formulas.lift_only_optimum_angle(0.4))
+    assert s["theta_opt_deg"] == math.degrees(formulas.lift_only_optimum_angle(0.4))   # same call
     t = s["theta_opt_deg"]
     for d, loss in s["loss_percent"].items():
         L = pl.flight_range(pl.LinearAero(beta=0.4), math.radians(t + d))
@@ -95,14 +97,15 @@ def test_lift_update_uses_eq16_and_reports_the_flat_maximum():
 
 def test_lift_update_shows_looping_flights_for_strong_lift():
     s = W.update_lift(None, beta=1.5)
-    assert s["theta_opt_deg"] == 0.0
+    assert s["theta_opt_deg"] == 0.0     # degrees(0.0) of the beta >= 1 branch's literal 0.0
+    # degrees(radians(85)): two IEEE multiplications, the same on any CPU; the loop is wide
     assert 85.0 in s["looping_deg"]
     assert s["loss_percent"][-2.0] is None                 # below 0 degrees: not a launch
 
 
 def test_combined_update_compares_eq13_with_the_numerical_optimum():
     s = W.update_combined(None, alpha=0.4, r=0.5)
-    assert s["eq13_deg"] == math.degrees(formulas.perturbation_optimum_angle(0.4, 0.5))
+    assert s["eq13_deg"] == math.degrees(formulas.perturbation_optimum_angle(0.4, 0.5))  # same call
     num = pl.optimum_angle(pl.LinearAero(alpha=0.4, beta=0.2)).theta_deg
     assert s["numerical_deg"] == pytest.approx(num, abs=1e-9)
     assert s["difference_deg"] == pytest.approx(s["eq13_deg"] - num, abs=1e-9)
@@ -112,7 +115,7 @@ def test_combined_update_compares_eq13_with_the_numerical_optimum():
 def test_perturbation_update_equals_the_derived_series():
     from projlib import perturbation
     s = W.update_perturbation(None, order=3, alpha=0.4, r=0.5)
-    assert s["series_deg"] == math.degrees(perturbation.optimum_angle(0.4, 0.5, order=3))
+    assert s["series_deg"] == math.degrees(perturbation.optimum_angle(0.4, 0.5, order=3))  # same call
     assert sorted(s["errors_deg"]) == [0, 1, 2, 3]
     # the second order is the paper's Eq. 13
     eq13 = math.degrees(formulas.perturbation_optimum_angle(0.4, 0.5))
@@ -123,6 +126,7 @@ def test_runup_update_equals_runup_optimum():
     fig = W.new_figure("runup")
     s = W.update_runup(fig, gamma=1.6, zeta=-0.3)
     opt = runup.optimum(1.6, -0.3)
+    # same call, same inputs, and the value drawn: the same bits on any CPU
     assert (s["psi_deg"], s["theta_deg"], s["speed"]) == (opt.psi_deg, opt.theta_deg, opt.speed)
     assert gid_line(fig, "current_theta").get_ydata()[0] == opt.theta_deg
 
@@ -143,7 +147,7 @@ def test_builder_returns_a_vbox_with_a_picture_before_any_interaction(explorers,
     assert set(ex.controls) == {c.name for c in W.CONTROLS[name]}
     for c in W.CONTROLS[name]:
         w = ex.controls[c.name]
-        assert w.value == c.default
+        assert w.value == c.default           # a copy of the default
         if c.kind != "toggle":
             assert (w.min, w.max) == (c.min, c.max) and w.continuous_update is False
     # The alt text is in the HTML line; a tooltip on an Image breaks its browser view.
@@ -155,7 +159,7 @@ def test_moving_a_slider_redraws_the_explorer(explorers):
     ex = explorers["runup"]
     before = ex.image.value
     ex.controls["gamma"].value = 1.6
-    assert ex.result["theta_deg"] == runup.optimum(1.6, -0.3).theta_deg
+    assert ex.result["theta_deg"] == runup.optimum(1.6, -0.3).theta_deg     # same call
     assert ex.image.value != before
     assert f"{ex.result['theta_deg']:.2f}" in ex.text.value
     ex.controls["gamma"].value = 0.6
@@ -171,7 +175,7 @@ def test_explorer_values_are_the_update_keywords(explorers):
 
 
 def test_slider_ranges_suit_students():
-    lim = {(n, c.name): (c.min, c.max) for n, cs in W.CONTROLS.items() for c in cs}
+    lim = {(n, c.name): (c.min, c.max) for n, cs in W.CONTROLS.items() for c in cs}   # constants
     assert lim[("vacuum", "zeta")] == (-1.0, 0.4) and lim[("runup", "gamma")] == (0.0, 3.0)
     assert lim[("drag", "eps_d")][1] == 2.0 and lim[("lift", "beta")][1] == 2.0
     assert np.all([c.kind in ("float", "int", "toggle") for cs in W.CONTROLS.values() for c in cs])

@@ -49,6 +49,8 @@ def outcome(f, *args):
 @pytest.mark.parametrize("ed,el,zeta", [(0.5, 0.0, 0.0), (0.5, 0.1, 0.0), (1.0, 0.0, -0.3),
                                         (0.2, 0.4, 0.1), (0.0, 0.3, 0.0), (3.0, 0.0, -1.0)])
 def test_no_wind_reproduces_the_quadratic_law_bit_for_bit(ed, el, zeta):
+    # Wind(wind=0) runs QuadraticAero's own code (its rhs, exact landing, time bound x 1.0):
+    # the same operations in the same order, so the same bits on any CPU
     calm, still = pl.QuadraticAero(ed, el), pl.Wind(ed, el, 0.0)
     for th in (0.0, 0.3, 0.7, 1.2, math.pi / 2):
         assert outcome(pl.flight_range, still, th, zeta) == outcome(pl.flight_range, calm, th, zeta)
