@@ -20,18 +20,31 @@ from .optimum import Method, Optimum, initial_slope, optimum_angle
 __version__ = "0.1.0"      # the only place: pyproject.toml reads it from here
 
 # submodules load on first use (perturbation, plotting and widgets import
-# sympy, matplotlib or ipywidgets, which the physics modules never need)
-_LAZY = ("formulas", "runup", "perturbation", "plotting", "widgets", "sports")
+# sympy, matplotlib or ipywidgets, which the physics modules never need):
+# public name -> its module in the package tree
+_LAZY = {
+    "formulas": ".paper.formulas",
+    "runup": ".paper.runup",
+    "perturbation": ".paper.perturbation",
+    "plotting": ".course.plotting",
+    "widgets": ".course.widgets",
+    "sports": ".sports",
+    "checks": ".course.checks",
+}
+# the lazy names ``from projlib import *`` gives (checks is reached as pl.checks only)
+_STAR = ("formulas", "runup", "perturbation", "plotting", "widgets", "sports")
 
 
 def __getattr__(name):
     if name in _LAZY:
-        return importlib.import_module(f".{name}", __name__)
+        module = importlib.import_module(_LAZY[name], __name__)
+        globals()[name] = module
+        return module
     raise AttributeError(f"module 'projlib' has no attribute {name!r}")
 
 
 def __dir__():
-    return sorted(list(globals()) + list(_LAZY))
+    return sorted(set(globals()) | set(_LAZY))
 
 
 __all__ = [
@@ -40,5 +53,5 @@ __all__ = [
     "ParameterError", "NoLandingError", "ConvergenceError",
     "errors",
     # the submodules that exist in this installation (``from projlib import *``)
-    *(name for name in _LAZY if importlib.util.find_spec(f".{name}", __name__) is not None),
+    *(name for name in _STAR if importlib.util.find_spec(_LAZY[name], __name__) is not None),
 ]

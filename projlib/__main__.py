@@ -150,7 +150,7 @@ def build_parser():
     pre.add_argument("--json", action="store_true", help="print one JSON list instead of text")
     pre.add_argument("--csv", metavar="FILE", help="also write the table as CSV to FILE")
 
-    from . import instructor  # nbgrader itself is imported only when a command runs
+    from .course import instructor  # nbgrader itself is imported only when a command runs
     instructor.add_parser(sub)
     return parser
 
@@ -165,7 +165,7 @@ def _version():
 
 # ---------------------------------------------------------------------------
 def _cmd_figures(args):
-    from . import plotting
+    from .course import plotting
     paths = plotting.save_all(args.out, formats=tuple(dict.fromkeys(args.format)), dpi=args.dpi)
     for p in paths:
         print(p)
@@ -236,7 +236,7 @@ def _cmd_presets(args):
 
 
 def _cmd_exercises(args):
-    from . import instructor
+    from .course import instructor
     return instructor.run(args)
 
 

@@ -3,7 +3,7 @@ import enum
 import math
 from dataclasses import dataclass
 
-from .errors import NoLandingError, TooManyLoopsError, ZetaAboveApexError
+from ..errors import NoLandingError, TooManyLoopsError, ZetaAboveApexError
 
 __all__ = ["Status", "Landing", "never", "LEVEL_FLIGHT", "REPEATS"]
 

@@ -21,9 +21,9 @@ import warnings
 import numpy as np
 from scipy.integrate import ode
 
-from ._landing import LEVEL_FLIGHT, REPEATS, Landing, Status, never
-from ._limits import ATOL, MAX_FLIGHT_STEPS, RTOL, touch_tolerance
-from .errors import ConvergenceError
+from ..errors import ConvergenceError
+from .landing import LEVEL_FLIGHT, REPEATS, Landing, Status, never
+from .limits import ATOL, MAX_FLIGHT_STEPS, RTOL, touch_tolerance
 
 __all__ = ["land_ode", "samples", "QuadraticFlight"]
 

@@ -11,7 +11,7 @@ import numbers
 
 import numpy as np
 
-from .errors import ParameterError
+from ..errors import ParameterError
 
 
 def fmt(x):

@@ -12,11 +12,11 @@ from functools import lru_cache
 
 import numpy as np
 
-from ._limits import MAX_CURVE_STEPS, MAX_FLIGHT_STEPS
-from ._validate import check_angle
-from .errors import NoLandingError, ParameterError, ProjlibError, TooManyLoopsError
-from .flight import _check_model, _check_zeta, _land, flight_range, trajectory
-from .optimum import optimum_angle
+from ..core.limits import MAX_CURVE_STEPS, MAX_FLIGHT_STEPS
+from ..core.validate import check_angle
+from ..errors import NoLandingError, ParameterError, ProjlibError, TooManyLoopsError
+from ..flight.flights import _check_model, _check_zeta, _land, flight_range, trajectory
+from ..optimum import optimum_angle
 
 __all__ = ["range_curve", "range_curve_deg", "angle_losses", "numerical_optima",
            "optimum_or_message", "flights", "cache_clear"]

@@ -10,8 +10,9 @@ from matplotlib.patches import Circle, FancyArrowPatch
 
 import projlib as pl
 
-from . import formulas, lesson_tools, plotting
-from ._validate import check_real
+from ..core.validate import check_real
+from ..paper import formulas
+from . import lesson_tools, plotting
 
 _BLUE, _VERMILLION = plotting.OKABE_ITO["blue"], plotting.OKABE_ITO["vermillion"]
 

@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from ._validate import check_angle, check_real
+from ..core.validate import check_angle, check_real
 
 #: Standard gravity, m/s^2 (CGPM 1901; NIST SP 330, 2019).
 STANDARD_GRAVITY = 9.80665

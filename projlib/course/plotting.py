@@ -40,7 +40,9 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Arc, FancyArrowPatch, Rectangle
 
-from . import formulas, runup
+from ..models import LinearAero, QuadraticAero
+from ..optimum import optimum_angle
+from ..paper import formulas, runup
 from .curves import (  # noqa: F401  (re-exported: the lessons use them)
     _readonly,
     angle_losses,
@@ -50,8 +52,6 @@ from .curves import (  # noqa: F401  (re-exported: the lessons use them)
     range_curve,
     range_curve_deg,
 )
-from .models import LinearAero, QuadraticAero
-from .optimum import optimum_angle
 
 __all__ = [
     "OKABE_ITO", "PALETTE", "DEG", "T_OPT", "PSI_OPT", "FIG5_STYLES", "CourseFigure",

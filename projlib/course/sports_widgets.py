@@ -18,10 +18,11 @@ import ipywidgets as widgets
 import numpy as np
 from matplotlib.colors import Normalize
 
-from . import curves, sports
-from .errors import NoLandingError, ProjlibError
-from .models import QuadraticAero
-from .optimum import optimum_angle
+from .. import sports
+from ..errors import NoLandingError, ProjlibError
+from ..models import QuadraticAero
+from ..optimum import optimum_angle
+from . import curves
 from .plotting import LEGEND_SIZE, OKABE_ITO, CourseFigure
 from .widgets import _VISUALLY_HIDDEN, SavedView, _html, render_png
 
@@ -164,7 +165,7 @@ def _curve_cached(p, speed, air, spin, release_height, gamma, w, model):
         angles, ranges = curves.range_curve_deg(sports.make_model(model, d), d.zeta,
                                                 CURVE_POINTS)
         return curves._readonly(angles, ranges * d.length_unit)
-    from . import runup
+    from ..paper import runup
     top = math.degrees(runup.max_launch_angle(gamma)) - 1e-6
     angles = np.linspace(2.0, top, RUNUP_CURVE_POINTS)
     out = []

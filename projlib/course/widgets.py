@@ -38,11 +38,11 @@ from functools import lru_cache
 import ipywidgets as widgets
 import numpy as np
 
-from . import formulas, runup
+from ..errors import ParameterError, ProjlibError
+from ..flight import flight_range
+from ..models import LinearAero, QuadraticAero, Vacuum
+from ..paper import formulas, runup
 from .curves import flights, optimum_or_message, range_curve_deg
-from .errors import ParameterError, ProjlibError
-from .flight import flight_range
-from .models import LinearAero, QuadraticAero, Vacuum
 from .plotting import (
     DEG,
     LEGEND_SIZE,
@@ -541,7 +541,7 @@ def update_combined(fig=None, *, alpha=0.3, r=1.0):
 @lru_cache(maxsize=256)
 def _series_curve(order, r, n=101):
     """theta_opt (degrees) of the series of ``order`` on alpha in [0, 1]; cached per (order, r)."""
-    from . import perturbation
+    from ..paper import perturbation
     a = np.linspace(0.0, 1.0, n)
     return a, np.degrees([perturbation.optimum_angle(x, r, order=order) for x in a])
 
@@ -566,7 +566,7 @@ def update_perturbation(fig=None, *, order=2, alpha=0.5, r=0.0):
         order, alpha, r, series_deg, numerical_deg, error_deg (series minus
         numerical), errors_deg ({order: error}), message.
     """
-    from . import perturbation  # imports sympy: only when this explorer is used
+    from ..paper import perturbation  # imports sympy: only when this explorer is used
     fig, (ax_o, ax_e) = _two_axes(fig, "perturbation", ratios=(1.3, 1.0))
     order = int(order)
     for k in range(order + 1):

@@ -18,11 +18,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _quadratic as _ode
-from ._limits import SPEED_MAX, SPEED_MIN, ZETA_MAX, ZETA_MIN
-from ._validate import check_angle, check_int, check_real
-from .errors import ParameterError
-from .models import Model
+from ..core import ode as _ode
+from ..core.limits import SPEED_MAX, SPEED_MIN, ZETA_MAX, ZETA_MIN
+from ..core.validate import check_angle, check_int, check_real
+from ..errors import ParameterError
+from ..models.base import Model
 
 __all__ = ["Trajectory", "trajectory", "flight_range", "flight_time"]
 

@@ -20,7 +20,7 @@ import math
 
 import numpy as np
 
-from ._landing import Landing, Status, never
+from ..core.landing import Landing, Status, never
 
 __all__ = ["DragFlight", "land_drag_only"]
 

@@ -10,9 +10,9 @@ import math
 import numpy as np
 from scipy.optimize import brentq
 
-from ._landing import LEVEL_FLIGHT, REPEATS, Landing, Status, never
-from ._limits import MAX_TURNS, ROOT_RTOL, ROOT_XTOL, touch_tolerance
-from .errors import ConvergenceError
+from ..core.landing import LEVEL_FLIGHT, REPEATS, Landing, Status, never
+from ..core.limits import MAX_TURNS, ROOT_RTOL, ROOT_XTOL, touch_tolerance
+from ..errors import ConvergenceError
 
 __all__ = ["land_vacuum", "land_linear", "states", "LinearFlight", "optimum_linear",
            "first_guess", "series_terms",

@@ -28,11 +28,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _hodograph
-from ._landing import Landing, Status
-from ._limits import ATOL, RTOL
-from ._quadratic import QuadraticFlight, _checked_integrate
-from .errors import ConvergenceError
+from ..core.landing import Landing, Status
+from ..core.limits import ATOL, RTOL
+from ..core.ode import QuadraticFlight, _checked_integrate
+from ..errors import ConvergenceError
+from . import hodograph as _hodograph
 
 __all__ = ["rhs_quadratic2", "Flight2", "land2", "land_drag2"]
 

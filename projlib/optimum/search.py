@@ -21,9 +21,8 @@ import enum
 import math
 from dataclasses import dataclass
 
-from . import runup as _runup
-from ._landing import Landing, Status
-from ._limits import (
+from ..core.landing import Landing, Status
+from ..core.limits import (
     GAMMA_MAX,
     MAX_FLIGHT_STEPS,
     MAX_SEARCH_STEPS,
@@ -32,15 +31,16 @@ from ._limits import (
     ZETA_MAX,
     ZETA_MIN,
 )
-from ._validate import check_real
-from .errors import (
+from ..core.validate import check_real
+from ..errors import (
     ConvergenceError,
     NoLandingError,
     ProjlibError,
     SearchBudgetError,
     ZetaAboveApexError,
 )
-from .flight import _check_model, _land
+from ..flight.flights import _check_model, _land
+from ..paper import runup as _runup
 
 __all__ = ["Optimum", "Method", "optimum_angle", "initial_slope", "SCAN_POINTS",
            "GLOBAL_LIFT", "MAX_EVALUATIONS"]

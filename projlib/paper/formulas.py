@@ -24,9 +24,9 @@ import math
 
 import numpy as np
 
-from ._limits import MAX_COEFFICIENT, ZETA_MIN
-from ._validate import check_angle, check_real
-from .errors import NoLandingError, ParameterError
+from ..core.limits import MAX_COEFFICIENT, ZETA_MIN
+from ..core.validate import check_angle, check_real
+from ..errors import NoLandingError, ParameterError
 
 __all__ = [
     "vacuum_optimum_angle", "vacuum_range", "vacuum_flight_time", "vacuum_max_range",

@@ -56,9 +56,9 @@ from sympy.polys.domains import QQ, ZZ
 from sympy.polys.ring_series import rs_exp
 from sympy.polys.rings import ring
 
-from ._limits import ZETA_MIN
-from ._validate import check_angle, check_int, check_real, is_real
-from .errors import NoLandingError, ParameterError
+from ..core.limits import ZETA_MIN
+from ..core.validate import check_angle, check_int, check_real, is_real
+from ..errors import NoLandingError, ParameterError
 from .formulas import _alpha_beta
 
 __all__ = ["MAX_ORDER", "MAX_KAPPA_T", "SYMBOLS", "Symbols", "Series", "LinearizedSolution",
@@ -829,7 +829,7 @@ def _optimum_terms(order, level_landing):
     if level_landing:
         exact = _exact_optimum_terms(order, True)
     else:
-        from ._perturbation_table import THETA
+        from .perturbation_table import THETA
         exact = tuple((k, j, tuple(map(Fraction, n)), tuple(map(Fraction, d)))
                       for k, j, n, d in THETA if k <= order)
     return tuple((k, j, [float(c) for c in reversed(n)], [float(c) for c in reversed(d)])

@@ -36,9 +36,9 @@ import math
 import numbers
 from dataclasses import dataclass
 
-from ._limits import GAMMA_MAX, ZETA_MIN  # one range per parameter, shared with optimum
-from ._validate import check_angle, check_real
-from .errors import ConvergenceError, NoLandingError, ParameterError
+from ..core.limits import GAMMA_MAX, ZETA_MIN  # one range per parameter, shared with optimum
+from ..core.validate import check_angle, check_real
+from ..errors import ConvergenceError, NoLandingError, ParameterError
 
 __all__ = [
     "GAMMA_MAX", "ZETA_MIN", "RunUpOptimum",

@@ -34,12 +34,12 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from ._validate import check_real
-from .errors import ParameterError
-from .flight import trajectory
-from .models import LinearAero, QuadraticAero, Vacuum
-from .optimum import optimum_angle
-from .sports_data import MEASURED_DATA, PRESET_DATA, SOURCES, VERIFICATION
+from ..core.validate import check_real
+from ..errors import ParameterError
+from ..flight import trajectory
+from ..models import LinearAero, QuadraticAero, Vacuum
+from ..optimum import optimum_angle
+from .data import MEASURED_DATA, PRESET_DATA, SOURCES, VERIFICATION
 
 __all__ = [
     "G0",

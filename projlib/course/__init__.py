@@ -1,0 +1,12 @@
+"""Everything that draws or talks to a student.
+
+display.py (tables and answers in a notebook), plotting.py (the paper's Figures
+1-5 and CourseFigure), curves.py (the cached curves the plots draw),
+lesson_plots.py and lesson_tools.py (per-lesson figures and helpers),
+widgets.py (the explorer framework and the per-lesson explorers),
+sports_widgets.py (lesson 07's explorer), checks/ (the exercise checks, one
+module per lesson) and instructor.py (the nbgrader driver).
+
+``projlib.plotting``, ``projlib.widgets`` and ``projlib.checks`` name the
+modules here.
+"""
