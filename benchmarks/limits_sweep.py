@@ -27,7 +27,8 @@ PRELUDE = """
 import math, time, json, sys
 import numpy as np
 import projlib as pl
-from projlib import formulas, runup, curves, sports
+from projlib import formulas, runup, sports
+from projlib.course import curves
 from projlib import errors
 Q, L, V = pl.QuadraticAero, pl.LinearAero, pl.Vacuum
 """

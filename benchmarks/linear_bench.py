@@ -34,7 +34,7 @@ import reference as R  # noqa: E402
 from cases import CASES  # noqa: E402
 
 import projlib as pl  # noqa: E402
-from projlib import curves  # noqa: E402
+from projlib.course import curves  # noqa: E402
 from projlib.models import Model  # noqa: E402
 
 EXTRA = [

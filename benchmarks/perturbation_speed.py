@@ -47,7 +47,7 @@ def main(argv=None):
     parser.add_argument("--orders", type=int, nargs="+", default=list(range(2, 9)))
     parser.add_argument("--zetas", type=float, nargs="+", default=[0.0, -0.3])
     parser.add_argument("--calls", nargs="+", default=list(CALLS))
-    parser.add_argument("--module", default="projlib.perturbation")
+    parser.add_argument("--module", default="projlib.paper.perturbation")
     args = parser.parse_args(argv)
     print(f"{args.module}: first call in a fresh process (after import projlib), CPU s / wall s;"
           " then the warm call, microseconds")

@@ -17,7 +17,7 @@ after one warm-up call), and the error in degrees against the reference
 (``benchmarks/reference.py``: tightest DOP853 + derivative root, or the
 committed mpmath values; cached in benchmarks/results/reference.json).
 Then: the Figure-1 curve (100 quadratic optima, eps_D in linspace(0.01, 1,
-100), sequential calls), the explorers' update time (projlib.widgets, if
+100), sequential calls), the explorers' update time (projlib.course.widgets, if
 present), target checks (PASS/MISS), and a scaling study plotted to
 benchmarks/results/scaling.png.  Everything is written to
 benchmarks/results/latest.json.
@@ -271,12 +271,12 @@ def curve_time(eps_values, failures=None, warm=False, flights=None):
     """Seconds for the optima at eps_values, called one after another.
 
     ``warm``: each call starts from the previous optima extrapolated, as
-    projlib.curves.numerical_optima does (its cache bypassed).  A point that
+    projlib.course.curves.numerical_optima does (its cache bypassed).  A point that
     raises is recorded in ``failures`` (eps_d, message) and the curve goes on:
     its time then includes the failed calls.  ``flights`` (a list) collects
     each optimum's number of flights.
     """
-    from projlib.curves import _next_guess
+    from projlib.course.curves import _next_guess
     xs, thetas = [], []
     t0 = time.perf_counter()
     for e in eps_values:
@@ -322,13 +322,13 @@ def bench_explorers(args):
     try:
         from projlib import widgets as W
     except Exception as exc:                     # absent, or ipywidgets missing
-        return {"skipped": f"projlib.widgets not importable: {exc}"}
+        return {"skipped": f"projlib.course.widgets not importable: {exc}"}
     updates = getattr(W, "UPDATES", None)
     if not updates:
         updates = {n[len("update_"):]: f for n, f in vars(W).items()
                    if n.startswith("update_") and callable(f)}
     if not updates:
-        return {"skipped": "projlib.widgets has no update_* functions"}
+        return {"skipped": "projlib.course.widgets has no update_* functions"}
     controls = getattr(W, "CONTROLS", {})
     n_states = 4 if args.quick else 8
     out = {}

@@ -70,7 +70,7 @@ def bench_explorers(calls):
 
 
 def _clear_caches(W):
-    from projlib import curves
+    from projlib.course import curves
     curves.cache_clear()
     for name in dir(W):
         f = getattr(W, name)

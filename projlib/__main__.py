@@ -143,7 +143,7 @@ def build_parser():
             "projlib.sports: eps_D and eps_L at the typical speed and spin (Eq. 6), the "
             "dimensionless optimum (quadratic law, level landing, no run-up) and the SI "
             "optimum with the preset's release height and run-up.  Sources: "
-            "projlib/sports_data.py.", 78))
+            "projlib/sports/data.py.", 78))
     pre.add_argument("--altitude", type=_finite_float, default=0.0, metavar="M",
                      help="altitude in metres for the standard-atmosphere air density "
                           "(default 0)")

@@ -1,4 +1,4 @@
-"""projlib.checks: a typical wrong answer gets its specific hint, and no message
+"""projlib.course.checks: a typical wrong answer gets its specific hint, and no message
 ever shows the expected value."""
 import math
 import re
@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 import projlib as pl
-from projlib import checks, formulas, runup, sports
-from projlib.checks import check, feedback
+from projlib import formulas, runup, sports
+from projlib.course import checks
+from projlib.course.checks import check, feedback
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt

@@ -1,11 +1,11 @@
-"""projlib.curves: the data behind the pictures, checked against the flight solvers, and cached."""
+"""projlib.course.curves: the data behind the pictures, checked against the flight solvers, and cached."""
 import math
 
 import numpy as np
 import pytest
 
 import projlib as pl
-from projlib import curves
+from projlib.course import curves
 
 
 def test_range_curve_deg_equals_flight_range_and_is_read_only():

@@ -1,7 +1,7 @@
 """The lessons' display helpers: Markdown tables and Try-it checks."""
 import pytest
 
-from projlib import display
+from projlib.course import display
 
 
 def test_markdown_table_has_a_header_a_rule_and_one_line_per_row():

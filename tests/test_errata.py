@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 import projlib as pl
-from projlib import formulas, lesson_tools, runup
+from projlib import formulas, runup
+from projlib.course import lesson_tools
 
 PAGE = (Path(__file__).resolve().parents[1] / "docs" / "errata.md").read_text(encoding="utf-8")
 

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from projlib import checks, instructor
+from projlib.course import checks, instructor
 
 ROOT = Path(__file__).resolve().parent.parent
 SOURCE = ROOT / "exercises" / "source"
@@ -285,7 +285,7 @@ def test_submissions_are_found_in_nbgrader_and_flat_layouts(tmp_path):
 
 
 def test_physics_modules_never_import_nbgrader():
-    code = ("import sys, projlib, projlib.checks, projlib.instructor, projlib.__main__ as m; "
+    code = ("import sys, projlib, projlib.course.checks, projlib.course.instructor, projlib.__main__ as m; "
             "m.build_parser(); print('nbgrader' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"

@@ -216,8 +216,8 @@ def test_drag_alone_range_from_the_hodograph_matches_an_integration(ed, th, z):
 
 @given(ed=st.floats(0.01, 10.0), th=st.floats(0.05, 1.5), z=st.floats(-2.0, 0.0))
 def test_hodograph_slope_is_the_derivative_of_the_range(ed, th, z):
-    from projlib.flight import _land as land
-    from projlib.flight import _launch_velocity as launch_velocity
+    from projlib.flight.flights import _land as land
+    from projlib.flight.flights import _launch_velocity as launch_velocity
     m = pl.QuadraticAero(ed)
     w0 = launch_velocity(th)
     h = 1e-6

@@ -5,6 +5,7 @@ Reference values come from independent computations in the tests: mpmath at
 """
 import ast
 import doctest
+import importlib.util
 import math
 import pathlib
 
@@ -426,33 +427,46 @@ def test_parameter_error_message_gives_value_and_range():
 
 
 # ----------------------------------------------------------- module hygiene
-def _imported_modules(path):
+def _imported_modules(path, module):
+    """The projlib modules (dotted, relative to projlib) and the outside packages
+    that the module ``module`` (dotted, relative to projlib) imports."""
     tree = ast.parse(path.read_text())
+    package = ("projlib." + module).rsplit(".", 1)[0]
+    if path.name == "__init__.py":
+        package = "projlib." + module
     names = set()
+
+    def local(name, level):
+        return importlib.util.resolve_name("." * level + name, package).removeprefix("projlib.")
+
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             names.update(alias.name for alias in node.names)
-        elif isinstance(node, ast.ImportFrom) and node.module is None:   # from . import a, b
-            names.update("." * node.level + alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.level and node.module is None:
+            names.update("." + local(alias.name, node.level) for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.level:     # from .x import a
+            names.add("." + local(node.module, node.level))
         elif isinstance(node, ast.ImportFrom):
-            names.add("." * node.level + node.module)
+            names.add(node.module)
     return names
 
 
 def test_formulas_imports_no_sympy_matplotlib_or_ipywidgets_even_indirectly():
-    package = pathlib.Path(formulas.__file__).parent
-    seen, pending = set(), ["formulas"]
+    root = pathlib.Path(formulas.__file__).parents[1]          # projlib/
+    seen, pending = set(), ["paper.formulas"]
     while pending:
         module = pending.pop()
         if module in seen:
             continue
         seen.add(module)
-        for name in _imported_modules(package / f"{module}.py"):
+        path = root.joinpath(*module.split("."))
+        path = path / "__init__.py" if path.is_dir() else path.with_suffix(".py")
+        for name in _imported_modules(path, module):
             if name.startswith("."):
                 pending.append(name.lstrip("."))
             else:
                 assert name.split(".")[0] in {"math", "numbers", "numpy", "dataclasses"}, (module, name)
-    assert seen <= {"formulas", "_validate", "errors", "_limits"}
+    assert seen <= {"paper.formulas", "core.validate", "errors", "core.limits"}
 
 
 def test_docstring_examples_hold():

@@ -246,7 +246,7 @@ def test_row_6_landing_at_the_apex_is_the_touch(model):
 def test_row_7_stiff_integration_is_a_convergence_error_not_a_warning():
     from scipy.integrate import ode
 
-    from projlib import _quadratic
+    from projlib.core import ode as _quadratic
 
     solver = ode(lambda t, y: [-1e9 * (y[0] - math.cos(t))])
     solver.set_integrator("dop853", nsteps=100000)
@@ -264,7 +264,7 @@ def test_row_8_a_search_that_gives_up_is_a_convergence_error():
 
 
 def test_row_8_a_flight_of_95_dips_is_followed_to_its_landing():
-    from projlib.flight import _land
+    from projlib.flight.flights import _land
     eps_d, eps_l, theta, zeta = (0.002182984366671015, 1.271136666241173, 0.8286620868471432,
                                  -0.7744250183760878)
     with time_limit():
@@ -275,7 +275,7 @@ def test_row_8_a_flight_of_95_dips_is_followed_to_its_landing():
 
 
 def test_row_8_a_flight_too_long_to_follow_gives_up_without_saying_never():
-    from projlib.flight import _land
+    from projlib.flight.flights import _land
     res = _land(Q(0.002, 1.3), complex(math.cos(0.8), math.sin(0.8)), -0.77, max_steps=1000)
     assert res.status is pl._landing.Status.LOOP_LIMIT and res.steps == 1001
     with pytest.raises(pl.errors.TooManyLoopsError, match="gave up.*may still land"):
@@ -332,7 +332,7 @@ def test_rows_5_and_7_no_angle_reaches_zeta_a_fast_refusal_quotes_a_true_apex(ep
 
 @pytest.mark.parametrize("eps_l", [1.0, 2.0])
 def test_row_14_weak_drag_deep_landing_refuses_within_its_work_limit(eps_l):
-    from projlib._limits import MAX_SEARCH_STEPS
+    from projlib.core.limits import MAX_SEARCH_STEPS
     with time_limit():
         with pytest.raises(pl.errors.SearchBudgetError) as err:
             pl.optimum_angle(Q(0.01, eps_l), zeta=-1.0)
@@ -354,7 +354,7 @@ def test_row_9_series_near_one_half_and_far_below_refuse_clearly():
 def test_row_10_vacuum_formulas_share_the_one_zeta_range_and_refuse_below_it():
     # requirement 1: one documented range per parameter, [ZETA_MIN, 1/2] as in
     # flight_range(Vacuum(), ...); at its lower end the closed forms are finite
-    from projlib._limits import ZETA_MIN
+    from projlib.core.limits import ZETA_MIN
     calls = (formulas.vacuum_max_range, formulas.vacuum_optimum_angle,
              lambda z: formulas.vacuum_range(0.7, z), lambda z: formulas.vacuum_flight_time(0.7, z))
     for call in calls:
@@ -409,7 +409,7 @@ def test_row_14_high_order_series_at_a_landing_height_is_fast():
 
 
 def test_row_15_one_gamma_range_for_runup_and_optimum():
-    from projlib._limits import GAMMA_MAX, ZETA_MIN
+    from projlib.core.limits import GAMMA_MAX, ZETA_MIN
     assert runup.GAMMA_MAX == GAMMA_MAX and runup.ZETA_MIN == ZETA_MIN
     for call in (lambda g: runup.optimum(g), lambda g: pl.optimum_angle(pl.Vacuum(), gamma=g)):
         with pytest.raises(ParameterError, match="gamma must be in \\[0, 1000\\]"):

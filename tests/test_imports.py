@@ -12,8 +12,11 @@ from pathlib import Path
 import pytest
 
 HEAVY = ("sympy", "matplotlib", "ipywidgets")
-PHYSICS = ("models", "flight", "optimum", "formulas", "runup", "_limits", "_landing", "_linear",
-           "_quadratic", "_hodograph")
+PHYSICS = ("core", "core.validate", "core.limits", "core.landing", "core.ode",
+           "models", "models.base", "models.vacuum", "models.linear", "models.quadratic",
+           "models.wind", "flight", "flight.flights", "flight.linear", "flight.hodograph",
+           "flight.second_order", "optimum", "optimum.search", "paper", "paper.formulas",
+           "paper.runup", "sports", "sports.data")
 
 
 def _package_dir():
@@ -36,8 +39,8 @@ def _heavy_modules_loaded_by(module):
 
 @pytest.mark.parametrize("name", PHYSICS)
 def test_physics_module_imports_without_sympy_matplotlib_or_ipywidgets(name):
-    if not (_package_dir() / f"{name}.py").exists():
-        pytest.skip(f"projlib/{name}.py does not exist yet")
+    path = _package_dir().joinpath(*name.split("."))
+    assert path.with_suffix(".py").exists() or (path / "__init__.py").exists(), name
     assert _heavy_modules_loaded_by(f"projlib.{name}") == []
 
 
@@ -54,8 +57,11 @@ def test_star_import_gives_every_public_name_and_module_that_exists():
     assert proc.stdout.strip() == "[]"
 
 
-@pytest.mark.parametrize("name", ["models", "flight", "optimum", "errors", "_limits",
-                                  "_landing", "_linear", "_quadratic", "_hodograph"])
+@pytest.mark.parametrize("name", ["models", "models.base", "models.vacuum", "models.linear",
+                                  "models.quadratic", "models.wind", "flight", "flight.flights",
+                                  "optimum", "optimum.search", "errors", "core.limits",
+                                  "core.landing", "flight.linear", "core.ode",
+                                  "flight.hodograph"])
 def test_each_core_module_declares_what_it_exports(name):
     module = importlib.import_module(f"projlib.{name}")
     assert module.__all__ and all(hasattr(module, n) for n in module.__all__)

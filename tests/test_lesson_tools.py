@@ -6,7 +6,8 @@ import pytest
 from scipy.optimize import brentq
 
 import projlib as pl
-from projlib import formulas, lesson_tools
+from projlib import formulas
+from projlib.course import lesson_tools
 
 
 def test_units_of_a_14_metre_per_second_shot_are_about_20_metres_and_1_4_seconds():
@@ -75,7 +76,7 @@ def test_taylor_coefficients_reproduce_a_cubic_exactly_and_eq13_to_second_order(
     assert c[2] == pytest.approx(1 / 9 + 1 / 6 - 1 / 8, abs=1e-10)
 
 
-@pytest.mark.parametrize("module", ["projlib.lesson_tools", "projlib.display"])
+@pytest.mark.parametrize("module", ["projlib.course.lesson_tools", "projlib.course.display"])
 def test_lesson_helpers_import_no_matplotlib_sympy_or_ipywidgets(module):
     import json
     import subprocess

@@ -10,8 +10,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import projlib as pl
-from projlib import _linear, curves, optimum
+from projlib.course import curves
+from projlib.flight import linear as _linear
 from projlib.models import Model
+from projlib.optimum import search as optimum
 
 
 def general_search(model, zeta=0.0, gamma=0.0):

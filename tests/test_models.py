@@ -8,7 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import projlib as pl
-from projlib._limits import MAX_DOWNFORCE
+from projlib.core.limits import MAX_DOWNFORCE
 from projlib.errors import ParameterError
 
 

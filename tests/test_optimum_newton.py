@@ -1,6 +1,6 @@
 """Newton steps of the optimum search (issue 13): second derivatives and agreement.
 
-The second-order sensitivities (projlib._second_order) are checked against
+The second-order sensitivities (projlib.flight.second_order) are checked against
 central differences of the first-order ones; the Newton path of
 optimum_angle against the exhaustive global search (scan of every smooth
 piece, independent of any first guess) and against the bracketing search it
@@ -11,8 +11,8 @@ import math
 import pytest
 
 import projlib as pl
-from projlib import optimum as O
 from projlib.errors import ParameterError
+from projlib.optimum import search as O
 
 GRID = [(ed, el, z, g)
         for ed in (0.0, 0.1, 0.5, 1.2, 3.0)
@@ -43,7 +43,7 @@ def test_second_derivatives_match_central_differences(ed, el, z, g):
     # the first-order part is the general solver's slope
     m = pl.QuadraticAero(ed, el)
     w0, dw0 = O._Problem(m, z, g).velocity(p)
-    assert b.dL == pytest.approx(pl.flight._land(m, w0, z, dw0).slope, rel=1e-9, abs=1e-11)
+    assert b.dL == pytest.approx(pl.flight.flights._land(m, w0, z, dw0).slope, rel=1e-9, abs=1e-11)
 
 
 def test_flights_that_are_not_plain_landings_are_left_to_the_general_solver():
@@ -51,7 +51,7 @@ def test_flights_that_are_not_plain_landings_are_left_to_the_general_solver():
     # reaches zeta, and a falling launch
     m = pl.QuadraticAero(0.05, 1.5)
     w0, dw0 = O._Problem(m, -0.5, 0.0).velocity(0.1)
-    assert pl.flight._land(m, w0, -0.5, dw0).dips > 0
+    assert pl.flight.flights._land(m, w0, -0.5, dw0).dips > 0
     assert _flight2(0.05, 1.5, -0.5, 0.0, 0.1) is None
     assert _flight2(0.5, 0.3, 0.45, 0.0, 0.3) is None
     m = pl.QuadraticAero(0.5, 0.3)
@@ -119,7 +119,7 @@ def test_guess_is_validated():
 def test_warm_curve_equals_the_cold_curve():
     # the Figure-1 curve as curves.numerical_optima draws it (warm starts) against
     # independent cold calls; and along it one or two flights per optimum
-    from projlib import curves
+    from projlib.course import curves
     eps = [0.01 * k for k in range(1, 41)]
     curves.cache_clear()
     xs, ys, fails = curves.numerical_optima(lambda e: pl.QuadraticAero(eps_d=e), eps)

@@ -447,9 +447,9 @@ def test_docstring_examples_hold():
 
 # ------------------------------------------------ speed: the derived table
 def test_stored_optimum_table_is_the_derivation_exactly():
-    # projlib/_perturbation_table.py lets optimum_angle(order=8, zeta != 0) answer
+    # projlib/paper/perturbation_table.py lets optimum_angle(order=8, zeta != 0) answer
     # without deriving; it must be what the derivation gives, to the last digit
-    from projlib import _perturbation_table
+    from projlib.paper import perturbation_table as _perturbation_table
     table = tuple((k, j, tuple(map(Fraction, n)), tuple(map(Fraction, d)))
                   for k, j, n, d in _perturbation_table.THETA)
     assert table == perturbation._exact_optimum_terms(perturbation.MAX_ORDER, False)
@@ -493,7 +493,7 @@ def test_every_numeric_entry_point_refuses_outside_the_useful_range_and_says_wha
 
 @pytest.mark.parametrize("below", [-1000.0000000000001, -1e308, sp.Rational(-2001, 2)])
 def test_series_and_evaluators_share_the_one_zeta_range(below):
-    from projlib._limits import ZETA_MIN
+    from projlib.core.limits import ZETA_MIN
     calls = [lambda z: perturbation.series(2, z)]
     if not isinstance(below, sp.Rational):
         calls += [lambda z: perturbation.optimum_angle(0.01, 0.5, order=2, zeta=z),

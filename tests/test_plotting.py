@@ -1,4 +1,4 @@
-"""projlib.plotting: Figures 1-5 draw what the paper's captions say, with projlib's numbers."""
+"""projlib.course.plotting: Figures 1-5 draw what the paper's captions say, with projlib's numbers."""
 import math
 import os
 import subprocess
@@ -9,9 +9,10 @@ import pytest
 from matplotlib.colors import to_rgb
 
 import projlib as pl
-from projlib import curves, formulas, runup
+from projlib import formulas, runup
+from projlib.course import curves
 
-plotting = pytest.importorskip("projlib.plotting")
+plotting = pytest.importorskip("projlib.course.plotting")
 
 
 @pytest.fixture(scope="module")
@@ -237,7 +238,7 @@ def test_save_all_writes_ten_files_with_alt_text_metadata(figs, tmp_path):
 
 
 def test_plotting_builds_figures_without_pyplot():
-    code = ("import sys, projlib.plotting as p; p.figure4(); "
+    code = ("import sys, projlib.course.plotting as p; p.figure4(); "
             "print('matplotlib.pyplot' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          timeout=120, env={**os.environ, "MPLBACKEND": "Agg"})

@@ -377,7 +377,7 @@ def test_json_of_a_trajectory_and_of_an_optimum():
 
 
 def test_citations_not_checked_against_their_source_say_so():
-    from projlib import sports_data
+    from projlib.sports import data as sports_data
     for key in ("sawicki", "smits", "stepanek"):
         assert "not verified against the source" in sports.SPIN_RELATIONS[key][1]
     for name in ("SMITS", "STEPANEK", "SAWICKI", "NATHAN", "STATCAST_STANTON", "STATCAST_ARENADO"):

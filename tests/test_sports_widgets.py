@@ -4,7 +4,7 @@ import math
 import pytest
 
 from projlib import sports
-from projlib import sports_widgets as sw
+from projlib.course import sports_widgets as sw
 
 
 @pytest.mark.parametrize("name", list(sports.PRESETS))

@@ -9,7 +9,7 @@ from scipy.optimize import minimize_scalar
 
 import projlib as pl
 from projlib import sports
-from projlib._limits import MAX_DOWNFORCE
+from projlib.core.limits import MAX_DOWNFORCE
 from projlib.errors import NoLandingError, ParameterError, TooManyLoopsError
 
 

@@ -1,4 +1,4 @@
-"""projlib.widgets: each explorer's update at every control's minimum, maximum and default,
+"""projlib.course.widgets: each explorer's update at every control's minimum, maximum and default,
 and the builders (no browser needed)."""
 import math
 import numbers
@@ -9,7 +9,7 @@ import pytest
 import projlib as pl
 from projlib import formulas, runup
 
-W = pytest.importorskip("projlib.widgets")
+W = pytest.importorskip("projlib.course.widgets")
 
 
 def cases():

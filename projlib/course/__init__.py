@@ -7,6 +7,6 @@ widgets.py (the explorer framework and the per-lesson explorers),
 sports_widgets.py (lesson 07's explorer), checks/ (the exercise checks, one
 module per lesson) and instructor.py (the nbgrader driver).
 
-``projlib.plotting``, ``projlib.widgets`` and ``projlib.checks`` name the
-modules here.
+The public names ``pl.plotting``, ``pl.widgets`` and ``pl.checks`` (``import projlib
+as pl``) are the modules here.
 """

@@ -56,7 +56,7 @@ def _batch(course, generate=(), autograde=(), timeout=30.0):
            "autograde": [list(pair) for pair in autograde], "timeout": float(timeout)}
     job_file = Path(course) / "projlib_job.json"
     job_file.write_text(json.dumps(job), encoding="utf-8")
-    cmd = [sys.executable, "-m", "projlib.instructor", str(job_file)]
+    cmd = [sys.executable, "-m", "projlib.course.instructor", str(job_file)]
     proc = subprocess.run(cmd, cwd=course, env=_nbgrader_env(), capture_output=True, text=True,
                           check=False)
     if proc.returncode != 0:

@@ -1,7 +1,7 @@
-"""Figures that the lessons draw once (the paper's Figures 1-5 live in :mod:`projlib.plotting`).
+"""Figures that the lessons draw once (the paper's Figures 1-5 live in :mod:`projlib.course.plotting`).
 
 A plotting module (matplotlib): every function returns a
-:class:`projlib.plotting.CourseFigure`, which a notebook cell shows as its value.
+:class:`projlib.course.plotting.CourseFigure`, which a notebook cell shows as its value.
 """
 import math
 

@@ -288,8 +288,8 @@ def plot_trajectories(model, thetas, zeta=0.0, ax=None, mark_optimum=True, *, n=
     black and dashed, its angle in the legend.  Angles whose flight never comes
     down to zeta are listed in a note on the axes (not silently dropped).
     Axes have equal scales, so the shapes are true.  The flights and the optimum
-    come from :mod:`projlib.curves` (:func:`~projlib.curves.flights`,
-    :func:`~projlib.curves.optimum_or_message`); :func:`draw_trajectories` draws them.
+    come from :mod:`projlib.course.curves` (:func:`~projlib.course.curves.flights`,
+    :func:`~projlib.course.curves.optimum_or_message`); :func:`draw_trajectories` draws them.
 
     Parameters
     ----------
@@ -321,7 +321,7 @@ def plot_trajectories(model, thetas, zeta=0.0, ax=None, mark_optimum=True, *, n=
 
 
 def draw_trajectories(ax, flights, zeta=0.0, optimum=None, optimum_flight=None):
-    """Draw flights (pairs (theta, Trajectory or message) from :func:`projlib.curves.flights`)
+    """Draw flights (pairs (theta, Trajectory or message) from :func:`projlib.course.curves.flights`)
     and, if given, the optimum flight (dashed) on ``ax``; a flight that does not land and
     an optimum that is a message are noted on the axes."""
     notes = []

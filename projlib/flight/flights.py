@@ -7,11 +7,11 @@ comes down to ``y = zeta`` (the first downward crossing; a tangential touch
 counts).
 
 Each model brings its own physics (projlib.models.Model): an exact fast path
-where one exists (vacuum and Eq. 9 in closed form, projlib._linear; quadratic
-drag alone by the hodograph quadrature, projlib._hodograph), otherwise its
+where one exists (vacuum and Eq. 9 in closed form, projlib.flight.linear; quadratic
+drag alone by the hodograph quadrature, projlib.flight.hodograph), otherwise its
 right-hand side integrated by the compiled DOP853 with the landing located on
-the accepted steps (projlib._quadratic).  Every solver returns one internal
-result, projlib._landing.Landing, with a status.
+the accepted steps (projlib.core.ode).  Every solver returns one internal
+result, projlib.core.landing.Landing, with a status.
 """
 import math
 from dataclasses import dataclass

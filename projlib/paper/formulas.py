@@ -115,7 +115,7 @@ def vacuum_optimum_angle(zeta=0.0):
     ----------
     zeta : float
         Landing height minus launch height, in units of q_i**2/g, in [-1000, 1/2]
-        (``projlib._limits.ZETA_MIN`` to 1/2).
+        (``projlib.core.limits.ZETA_MIN`` to 1/2).
         At ``zeta = 1/2`` (the apex of a vertical launch) the only angle that
         reaches the landing height is pi/2, which is returned (with range 0).
 

@@ -705,7 +705,7 @@ def series(order=2, zeta=0):
     order : int
         Highest power of alpha, in [0, 8].
     zeta : float, sympy.Rational or sympy.Symbol
-        Landing height, in [-1000, 1/2) (``projlib._limits.ZETA_MIN``, as
+        Landing height, in [-1000, 1/2) (``projlib.core.limits.ZETA_MIN``, as
         everywhere).  A float (also a numpy float of any width) is
         read by its shortest decimal repr (-0.3 means -3/10).  With a Symbol the coefficients are functions of it.
 
@@ -804,7 +804,7 @@ def _exact_optimum_terms(order, level_landing):
 
 
 def _optimum_table_source():
-    """Text of projlib/_perturbation_table.py: the zeta != 0 terms to MAX_ORDER, derived."""
+    """Text of projlib/paper/perturbation_table.py: the zeta != 0 terms to MAX_ORDER, derived."""
     rows = ",\n".join(f"    ({k}, {j}, {tuple(map(str, n))!r}, {tuple(map(str, d))!r})"
                        for k, j, n, d in _exact_optimum_terms(MAX_ORDER, False))
     return ('"""q**k theta_k(p, r) of projlib.perturbation, derived (generated; do not edit).\n\n'
@@ -822,7 +822,7 @@ def _optimum_terms(order, level_landing):
     Evaluated at a number p = sqrt(1 - 2 zeta), no rational function of zeta is
     ever formed (72 zeta**2 - 72 zeta + 18 = 18 p**4 rounds to 0 near zeta = 1/2).
     For zeta != 0 the terms are read from the derived table
-    :mod:`projlib._perturbation_table` (checked equal to the derivation by the
+    :mod:`projlib.paper.perturbation_table` (checked equal to the derivation by the
     tests), so the first call needs no derivation; at zeta = 0 they are derived
     (a fraction of a second).
     """
@@ -913,7 +913,7 @@ def optimum_angle(alpha, r=0.0, order=2, zeta=0.0, *, beta=None):
     order : int
         Perturbation order, in [0, 8].
     zeta : float
-        Landing height, in [-1000, 1/2) (``projlib._limits.ZETA_MIN``).
+        Landing height, in [-1000, 1/2) (``projlib.core.limits.ZETA_MIN``).
     beta : float, optional
         Lift parameter in [0, 1000], instead of ``r`` (allows alpha = 0).
 

@@ -28,7 +28,7 @@ rounds past 1 and gives NaN unless clipped (erratum 13).
 accurate to a few units in the last place and a safeguarded Newton iteration
 on Eq. 19 elsewhere.
 
-Its limits GAMMA_MAX and ZETA_MIN are projlib._limits', shared with optimum_angle.  It
+Its limits GAMMA_MAX and ZETA_MIN are projlib.core.limits', shared with optimum_angle.  It
 imports no other projlib physics (and scipy only lazily, in
 :func:`brute_force_optimum`).
 """

@@ -21,7 +21,7 @@ Spin (rpm, backspin > 0) gives C_L through the spin parameter S = r omega / v
 with a cited relation per ball (:data:`SPIN_RELATIONS`).  With ``spin=0`` a
 ball has no lift.  Topspin is a negative spin: the same relation with the lift
 reversed (a downforce, eps_L < 0), which the quadratic law flies (eps_L down to
--5, :data:`projlib._limits.MAX_DOWNFORCE`); the linearized model's solver
+-5, :data:`projlib.core.limits.MAX_DOWNFORCE`); the linearized model's solver
 assumes beta >= 0 and refuses it with a ParameterError.
 
 This module imports numpy only (through projlib's core); no plotting.
