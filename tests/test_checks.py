@@ -10,7 +10,7 @@ import pytest
 import projlib as pl
 from projlib import formulas, runup, sports
 from projlib.course import checks
-from projlib.course.checks import check, feedback
+from projlib.course.checks import check, feedback, lesson02, lesson03, lesson04, lesson05
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
@@ -162,7 +162,7 @@ CASES = [
     ("02.5", lambda: "quadratic", "not this one"),
     ("02.5", lambda: "drag", "answer with one of"),
     ("03.1", lambda: (lambda b: math.acos((b + math.sqrt(b * b + 8)) / 4)), "exceeds 1"),
-    ("03.1", lambda: checks._eq16_no_clip, "exceeds 1"),
+    ("03.1", lambda: lesson03._eq16_no_clip, "exceeds 1"),
     ("03.1", lambda: (lambda b: formulas.lift_only_optimum_angle(b) * DEG), "degrees"),
     ("03.2", lambda: (lambda a, b, th, t: _linear_xy(a, b, th, t, lift=-1.0)), "sign error in the lift"),
     ("03.2", lambda: (lambda a, b, th, t: _linear_xy(0.0, 0.0, th, t)), "right in vacuum"),
@@ -171,9 +171,9 @@ CASES = [
     ("03.3", lambda: 0.0, "close but not equal"),
     ("03.3", lambda: (_opt(pl.QuadraticAero(eps_l=0.5)).theta - formulas.lift_only_optimum_angle(0.5)),
      "radians"),
-    ("03.4", lambda: round(checks._loop_beta(math.radians(85.0)), 2), "too coarse"),
+    ("03.4", lambda: round(lesson03._loop_beta(math.radians(85.0)), 2), "too coarse"),
     ("03.5", lambda: _figure([(np.linspace(1, 90, 90), np.zeros(90))]), "missing or wrong"),
-    ("04.1", lambda: checks._eq13_first_order, "only the first order"),
+    ("04.1", lambda: lesson04._eq13_first_order, "only the first order"),
     ("04.1", lambda: (lambda a, r: formulas.perturbation_optimum_angle(a, -r)), "sign error in the lift"),
     ("04.2", lambda: float(min(np.roots([-1 / 8, 1 / 6, 1 / 9]).real)), "negative"),
     ("04.3", lambda: _opt(pl.LinearAero(alpha=0.5, beta=0.5)).theta_deg, "wrong model"),
@@ -181,15 +181,15 @@ CASES = [
     ("04.3", lambda: _opt(pl.QuadraticAero(eps_d=0.5)).theta_deg, "include the lift"),
     ("04.3", lambda: 45.0, "right in vacuum"),
     ("04.3", lambda: _opt(pl.QuadraticAero(eps_d=0.5, eps_l=0.5)).theta, "radians"),
-    ("04.4", lambda: checks._order_of_error(1.0) * math.log(2), "natural log"),
-    ("04.4", lambda: 2 ** checks._order_of_error(1.0), "ratio of the errors"),
+    ("04.4", lambda: lesson04._order_of_error(1.0) * math.log(2), "natural log"),
+    ("04.4", lambda: 2 ** lesson04._order_of_error(1.0), "ratio of the errors"),
     ("05.1", lambda: 1 / 9, "drag-only"),
     ("05.2", lambda: _t1_expr(-1), "sign"),
     ("05.2", lambda: 2 * _t1_expr(), "factor of 2"),
-    ("05.2", lambda: checks._t1_mistakes()[0][0], "divide"),
+    ("05.2", lambda: lesson05._t1_mistakes()[0][0], "divide"),
     ("05.2", lambda: "2*u*v", "sympy expression"),
     ("05.2", lambda: __import__("sympy").Symbol("w") * _t1_expr(), "unexpected symbols"),
-    ("05.3", lambda: checks._eq16_taylor(2), "beta^2 coefficient"),
+    ("05.3", lambda: lesson05._eq16_taylor(2), "beta^2 coefficient"),
     ("05.4", lambda: 1, "not this one"),
     ("06.1", lambda: (lambda g, th: -g * math.cos(th) + math.sqrt(1 - (g * math.sin(th)) ** 2)),
      "sign error"),
@@ -282,7 +282,7 @@ def test_check_prints_a_tick_and_returns_true_for_the_right_answer(capsys):
 
 @pytest.mark.parametrize("exercise, answer", [
     ("01.2", formulas.vacuum_range),
-    ("02.1", checks._rhs_eq4),
+    ("02.1", lesson02._rhs_eq4),
     ("03.1", formulas.lift_only_optimum_angle),
     ("04.1", formulas.perturbation_optimum_angle),
     ("06.1", runup.launch_speed),

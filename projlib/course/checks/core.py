@@ -1,0 +1,336 @@
+"""The machinery of the exercise checks: :class:`Check`, the verdicts and hints,
+:func:`feedback` and :func:`check`.  The checks themselves are data, one module
+per lesson (lesson01.py ... lesson07.py), collected into :data:`CHECKS` by
+projlib.course.checks."""
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+import projlib as pl
+
+__all__ = ["CHECKS", "Check", "check", "feedback"]
+
+#: g in m/s^2: a dimensional formula is off by this factor (or by its inverse).
+_G_SI = 9.81
+_G_REL = 0.01            # 9.80665 and 9.8 count as "g" too
+
+_NOT_DONE = "not done yet: replace `raise NotImplementedError()` with your code"
+
+#: exercise id "NN.k" -> its Check, from the lesson modules (filled by
+#: projlib.course.checks, in lesson order).
+CHECKS = {}
+
+
+# --------------------------------------------------------------------------- helpers
+def _close(a, e, atol, rtol):
+    a, e = np.asarray(a, dtype=float), np.asarray(e, dtype=float)
+    if a.shape != e.shape:
+        return False
+    both_nan = np.isnan(a) & np.isnan(e)
+    with np.errstate(invalid="ignore"):
+        ok = np.abs(a - e) <= atol + rtol * np.abs(e)
+    return bool(np.all(ok | both_nan))
+
+
+def _ratio_close(a, e, factor, rel):
+    """Whether a = factor * e elementwise, within a relative tolerance (e nonzero)."""
+    a, e = np.asarray(a, dtype=float), np.asarray(e, dtype=float)
+    if a.shape != e.shape or not np.all(np.isfinite(a)) or np.any(np.abs(e) < 1e-12):
+        return False
+    return bool(np.all(np.abs(a / e / factor - 1.0) <= rel))
+
+
+def _as_number(answer):
+    """(float, None) or (None, hint) for an answer that should be one real number."""
+    if isinstance(answer, (bool, np.bool_)):
+        return None, f"expected a number, got a bool ({answer!r})"
+    if answer is None:
+        return None, "expected a number, got None: did the cell assign the variable (not just print it)?"
+    if isinstance(answer, str):
+        return None, "expected a number, got a string: do not format it, assign the float itself"
+    if callable(answer):
+        return None, "expected a number, got a function: call it and pass the result"
+    if isinstance(answer, complex) or np.iscomplexobj(answer):
+        return None, "expected a real number, got a complex one: a square root of a negative number?"
+    if isinstance(answer, (list, tuple, np.ndarray)):
+        arr = np.asarray(answer)
+        if arr.size != 1:
+            return None, (f"expected one number, got {type(answer).__name__} of shape {arr.shape}:"
+                          " pick the single value asked for")
+        answer = arr.reshape(()).item()
+    try:
+        value = float(answer)
+    except (TypeError, ValueError):
+        return None, f"expected a number, got {type(answer).__name__}"
+    if math.isnan(value):
+        return None, "your answer is NaN: look for 0/0, sqrt or arccos of an out-of-range value"
+    if math.isinf(value):
+        return None, "your answer is infinite: look for a division by zero"
+    return value, None
+
+
+def _generic_hint(answer, expected, unit, atol, rtol):
+    """Hints that fit every numerical answer: units, sign, factor 2 or g."""
+    deg = 180.0 / math.pi
+    if unit == "rad" and _close(answer, np.asarray(expected) * deg, atol * deg, rtol):
+        return "these look like degrees; radians are expected (use math.radians or .theta)"
+    if unit == "deg" and _close(answer, np.asarray(expected) / deg, atol / deg, rtol):
+        return "these look like radians; degrees are expected (use math.degrees or .theta_deg)"
+    if unit == "rad" and _close(answer, math.pi / 2 - np.asarray(expected), atol, rtol):
+        return "this is the complement (90 deg minus the angle): measure the angle from the horizontal"
+    if unit == "deg" and _close(answer, 90.0 - np.asarray(expected), atol, rtol):
+        return "this is the complement (90 deg minus the angle): measure the angle from the horizontal"
+    if np.any(np.abs(np.asarray(expected)) > 1e-12):
+        if _close(answer, -np.asarray(expected), atol, rtol):
+            return "the sign is wrong: check the direction (up/down, forward/back) of each term"
+        for f, text in ((2.0, "twice"), (0.5, "half")):
+            if _ratio_close(answer, expected, f, max(rtol, 1e-6)):
+                return f"off by a factor of 2 (yours is {text} what it should be)"
+        for f in (_G_SI, 1.0 / _G_SI):
+            if _ratio_close(answer, expected, f, _G_REL):
+                return ("off by a factor of g: in the paper's dimensionless units g = 1 "
+                        "(lengths in q_i^2/g, times in q_i/g)")
+    return None
+
+
+@dataclass(frozen=True)
+class Check:
+    """One exercise's check.
+
+    kind : "number" (answer is a float), "function" (answer is called at the
+    ``probes``), "figure" (a matplotlib Figure, judged by ``judge``) or
+    "choice" (answer compared for equality).
+    expected : callable returning the expected value (number), or for a
+    function check the reference function; evaluated at check time.
+    mistakes : callable returning [(wrong value or function, hint), ...].
+    near : (tolerance, hint): an answer within this tolerance but not within
+    atol/rtol gets the hint (e.g. "grid too coarse").
+    """
+
+    title: str
+    kind: str
+    expected: Callable
+    unit: str = None
+    atol: float = 1e-9
+    rtol: float = 1e-9
+    probes: tuple = ()
+    mistakes: Callable = None
+    near: tuple = None
+    fallback: str = "not yet: check your derivation against the lesson"
+    judge: Callable = None
+    labels: tuple = field(default=())
+    where_wrong: Callable = None
+
+
+# ---------------------------------------------------------------------- the verdicts
+def _mistake_hint(candidates, value, atol, rtol):
+    for wrong, hint in candidates:
+        if wrong is not None and _close(value, wrong, atol, rtol):
+            return hint
+    return None
+
+
+def _call_all(func, probes):
+    """Student's function at every probe: (values, first error) or (None, hint).
+
+    A probe at which the function raises gives NaN (and its error is reported
+    unless a known mistake explains the whole pattern).
+    """
+    values, error = [], None
+    for args in probes:
+        try:
+            r = func(*args)
+        except NotImplementedError:
+            return None, _NOT_DONE
+        except Exception as exc:  # noqa: BLE001 (the student's bug, reported, not raised)
+            error = error or f"your function raised {type(exc).__name__} at {_args(args)}: {exc}"
+            values.append(None)
+            continue
+        if isinstance(r, (bool, np.bool_)) or r is None or isinstance(r, str):
+            return None, f"your function returned {type(r).__name__}; it should return numbers"
+        if np.iscomplexobj(r):
+            return None, "your function returned complex numbers: return real numbers (x, y)"
+        try:
+            values.append(np.asarray(r, dtype=float))
+        except (TypeError, ValueError):
+            return None, f"your function returned {type(r).__name__}; it should return numbers"
+    return values, error
+
+
+def _at_probes(func, probes):
+    out = []
+    for args in probes:
+        try:
+            out.append(np.asarray(func(*args), dtype=float))
+        except Exception:  # noqa: BLE001 (a mistake that cannot be evaluated there: a raise)
+            out.append(None)
+    return out
+
+
+def _same(values, cand, atol, rtol):
+    for v, w in zip(values, cand):
+        if v is None or w is None:
+            if v is not w:
+                return False
+        elif not _close(v, w, atol, rtol):
+            return False
+    return True
+
+
+def _args(args):
+    return ", ".join(np.array2string(np.asarray(a), precision=4, threshold=4)
+                     if isinstance(a, np.ndarray) else repr(a) for a in args)
+
+
+def _verdict_number(c, answer):
+    value, hint = _as_number(answer)
+    if hint:
+        return False, hint
+    expected = c.expected()
+    if _close(value, expected, c.atol, c.rtol):
+        return True, None
+    candidates = c.mistakes() if c.mistakes else []
+    hint = (_mistake_hint(candidates, value, c.atol, c.rtol)
+            or _generic_hint(value, expected, c.unit, c.atol, c.rtol))
+    if hint:
+        return False, hint
+    if c.near and _close(value, expected, c.near[0], 0.0):
+        return False, c.near[1]
+    return False, c.fallback
+
+
+def _verdict_function(c, func):
+    if not callable(func):
+        return False, f"expected a function (def ...), got {type(func).__name__}"
+    values, error = _call_all(func, c.probes)
+    if values is None:
+        return False, error
+    expected = [np.asarray(c.expected(*args), dtype=float) for args in c.probes]
+    for args, v, e in zip(c.probes, values, expected):
+        if v is not None and v.shape != e.shape:
+            return False, (f"wrong shape at {_args(args)}: yours is {v.shape}, expected {e.shape}"
+                           + (" (return x and y as two arrays)" if e.ndim == 2 else ""))
+    if _same(values, expected, c.atol, c.rtol):
+        return True, None
+    for wrong, hint in (c.mistakes() if c.mistakes else []):
+        if _same(values, _at_probes(wrong, c.probes), c.atol, c.rtol):
+            return False, hint
+    if error:
+        return False, error
+    bad = [args for args, v, e in zip(c.probes, values, expected) if not _close(v, e, c.atol, c.rtol)]
+    if c.where_wrong:
+        hint = c.where_wrong(bad)
+        if hint:
+            return False, hint
+    flat_v = np.concatenate([v.ravel() for v in values])
+    flat_e = np.concatenate([e.ravel() for e in expected])
+    hint = _generic_hint(flat_v, flat_e, c.unit, c.atol, c.rtol)
+    if hint:
+        return False, hint
+    nan = [args for args, v, e in zip(c.probes, values, expected)
+           if np.any(np.isnan(v) & ~np.isnan(e))]
+    if nan:
+        return False, f"your function returns NaN at {_args(nan[0])}, where the answer is a number"
+    if c.near and all(_close(v, e, c.near[0], c.near[0]) for v, e in zip(values, expected)):
+        return False, c.near[1]
+    if len(bad) < len(c.probes):
+        where = "; ".join(_args(a) for a in bad[:3])
+        return False, f"right at some inputs but wrong at {where}. {c.fallback}"
+    return False, c.fallback
+
+
+def _verdict_choice(c, answer):
+    expected = c.expected()
+    if isinstance(answer, str) and isinstance(expected, str):
+        if answer.strip().lower() == expected:
+            return True, None
+        if answer.strip().lower() not in c.labels:
+            return False, "answer with one of: " + ", ".join(repr(x) for x in c.labels)
+        return False, c.fallback
+    if isinstance(answer, (bool, np.bool_)) != isinstance(expected, bool):
+        return False, f"expected {type(expected).__name__}, got {type(answer).__name__}"
+    if answer == expected:
+        return True, None
+    return False, c.fallback
+
+
+def feedback(exercise, answer):
+    """(passed, message) for an exercise; the message never contains the expected value."""
+    if exercise not in CHECKS:
+        raise pl.ParameterError(
+            f"exercise must be one of {', '.join(sorted(CHECKS))}, got {exercise!r}")
+    c = CHECKS[exercise]
+    verdict = {"number": _verdict_number, "function": _verdict_function,
+               "choice": _verdict_choice, "figure": lambda c, a: c.judge(a),
+               "custom": lambda c, a: c.judge(a)}[c.kind]
+    try:
+        ok, hint = verdict(c, answer)
+    except NotImplementedError:
+        ok, hint = False, _NOT_DONE
+    return ok, ("correct" if ok else hint)
+
+
+def check(exercise, answer):
+    """Print ✓ or a hint for ``answer`` to ``exercise`` ("NN.k"); return True if correct.
+
+    Never prints or returns the expected value.
+    """
+    ok, message = feedback(exercise, answer)
+    print(f"{'✓' if ok else '✗'} {exercise}: {message}")
+    return ok
+
+
+# ------------------------------------------------------------------ reference values
+def _opt(model, zeta=0.0, gamma=0.0):
+    return pl.optimum_angle(model, zeta=zeta, gamma=gamma)
+
+
+# ---------------------------------------------------------------------- figures
+def _lines_of(fig):
+    from matplotlib.figure import Figure
+    if hasattr(fig, "figure") and not isinstance(fig, Figure):      # an Axes
+        fig = fig.figure
+    if not isinstance(fig, Figure):
+        return None, f"expected a matplotlib Figure (return fig), got {type(fig).__name__}"
+    axes = fig.get_axes()
+    if not axes:
+        return None, "your figure has no axes"
+    ax = axes[0]
+    if not ax.get_xlabel() or not ax.get_ylabel():
+        return None, "label both axes (ax.set_xlabel, ax.set_ylabel), with units"
+    lines = [ln for a in axes for ln in a.get_lines() if len(np.atleast_1d(ln.get_xdata())) > 5]
+    if not lines:
+        return None, "no curves found: draw them with ax.plot"
+    return lines, None
+
+
+def _curve_judge(curves, x_unit_deg=True, what="curve"):
+    """A figure judge: each (name, f(x)) must be one line of the figure.
+
+    x in degrees when ``x_unit_deg`` (f takes radians).
+    """
+    def judge(fig):
+        lines, hint = _lines_of(fig)
+        if hint:
+            return False, hint
+        data = [(np.asarray(ln.get_xdata(), dtype=float), np.asarray(ln.get_ydata(), dtype=float))
+                for ln in lines]
+        for name, f in curves():
+            found = False
+            for x, y in data:
+                xr = np.radians(x) if x_unit_deg else x
+                try:
+                    ref = np.array([f(xi) for xi in xr])
+                except Exception:  # noqa: BLE001, S112 (a curve that cannot be drawn there)
+                    continue
+                if _close(y, ref, 1e-6, 1e-6):
+                    found = True
+                    break
+            if not found:
+                if x_unit_deg and any(np.nanmax(x) <= math.pi / 2 + 1e-9 for x, _ in data):
+                    return False, "the x axis should be the angle in degrees, not radians"
+                return False, f"the {what} for {name} is missing or wrong"
+        return True, None
+    return judge

@@ -1,0 +1,57 @@
+"""The checks of lesson 01 (vacuum): exercise id -> Check."""
+import math
+
+import projlib as pl
+
+from ...paper import formulas
+from .core import (
+    Check,
+    _curve_judge,
+    _opt,
+)
+
+
+def _vacuum_curves():
+    return [(f"zeta = {z:g}", (lambda th, z=z: formulas.vacuum_range(th, z))) for z in (0.0, -0.3)]
+
+
+CHECKS = {
+    "01.1": Check(
+        "optimum angle in vacuum, zeta = -0.3 (degrees)", "number",
+        lambda: _opt(pl.Vacuum(), zeta=-0.3).theta_deg, unit="deg", atol=1e-6,
+        mistakes=lambda: [
+            (45.0, "that is the level-ground optimum (zeta = 0); pass the landing height zeta = -0.3"),
+            (_opt(pl.Vacuum(), zeta=0.3).theta_deg,
+             "sign of zeta: landing below the launch point is zeta < 0")],
+        fallback="not yet: use pl.optimum_angle with the Vacuum model and zeta"),
+    "01.2": Check(
+        "vacuum_range(theta, zeta): range with a landing height", "function",
+        formulas.vacuum_range, unit=None, atol=1e-10, rtol=1e-10,
+        probes=((0.3, 0.0), (0.7, -0.3), (1.2, 0.1), (0.5, -1.0), (1.0, -0.05)),
+        mistakes=lambda: [
+            (lambda th, z: math.sin(2 * th), "your range ignores the landing height zeta"),
+            (lambda th, z: math.cos(th) * (math.sin(th) + math.sqrt(math.sin(th) ** 2 + 2 * z)),
+             "sign error under the square root: the flight lasts longer when it lands below (zeta < 0)"),
+            (lambda th, z: math.cos(th) * (math.sin(th) - math.sqrt(math.sin(th) ** 2 - 2 * z)),
+             "that is the first crossing of y = zeta; the landing is the later root of y(t) = zeta"),
+            (lambda th, z: formulas.vacuum_range(math.radians(th), z),
+             "theta is already in radians: do not convert it again")],
+        fallback="not yet: solve y(T) = v T - T^2/2 = zeta for the later root T, then L = u T"),
+    "01.3": Check(
+        "landing height at which the vacuum optimum is 40 degrees", "number",
+        lambda: __import__("scipy.optimize").optimize.brentq(
+            lambda z: formulas.vacuum_optimum_angle(z) - math.radians(40.0), -10.0, 0.0,
+            xtol=1e-15),
+        atol=1e-9,
+        mistakes=lambda: [(1.0 - 1.0 / (2.0 * math.sin(40.0) ** 2),
+                           "math.sin takes radians: convert 40 degrees first (math.radians)")],
+        fallback="not yet: solve sin^2(theta) = 1/(2 - 2 zeta) for zeta"),
+    "01.4": Check(
+        "figure: range against angle for zeta = 0 and zeta = -0.3", "figure", None,
+        judge=_curve_judge(_vacuum_curves, what="range curve")),
+    "01.5": Check(
+        "at zeta = -0.3, which flies farther: 30 or 60 degrees?", "choice",
+        lambda: 30 if formulas.vacuum_range(math.radians(30), -0.3)
+        > formulas.vacuum_range(math.radians(60), -0.3) else 60,
+        fallback="not this one: compare the two ranges with zeta = -0.3"),
+}

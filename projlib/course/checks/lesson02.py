@@ -1,0 +1,95 @@
+"""The checks of lesson 02 (drag): exercise id -> Check."""
+import math
+
+import projlib as pl
+
+from ...paper import formulas
+from .core import (
+    _G_SI,
+    Check,
+    _opt,
+)
+
+
+def _rhs_eq4(t, s, eps_d, eps_l, drag_power=1.0, lift_sign=1.0, gravity=1.0):
+    u, v = float(s[2]), float(s[3])
+    q = math.hypot(u, v) ** drag_power
+    return [u, v, -eps_d * q * u - lift_sign * eps_l * q * v,
+            -gravity - eps_d * q * v + lift_sign * eps_l * q * u]
+
+
+def _slope(angle_of, h):
+    return (angle_of(h) - angle_of(0.0)) / h
+
+
+def _quadratic_drag_theta(e):
+    return _opt(pl.QuadraticAero(eps_d=e)).theta
+
+
+_GRID = "close, but not to the tolerance: the grid is too coarse, refine around its best point"
+
+
+CHECKS = {
+    "02.1": Check(
+        "rhs(t, s, eps_d, eps_l): Eq. 4", "function", _rhs_eq4, atol=1e-12, rtol=1e-12,
+        probes=((0.0, (0.0, 0.0, 0.8, 0.6), 0.5, 0.0), (1.0, (1.0, 0.2, 0.5, -0.3), 0.3, 0.2),
+                (0.5, (0.3, 0.4, 1.2, 0.9), 1.0, 0.7)),
+        mistakes=lambda: [
+            (lambda t, s, d, l: _rhs_eq4(t, s, d, l, drag_power=0.0),
+             ("that is the linearized law (Eq. 9): in Eq. 4 the forces grow like q^2, "
+              "so du/dt = -eps_D q u - eps_L q v with q = sqrt(u^2 + v^2)")),
+            (lambda t, s, d, l: _rhs_eq4(t, s, d, l, lift_sign=-1.0),
+             "sign error in the lift: backspin lifts, +eps_L q u in dv/dt (and -eps_L q v in du/dt)"),
+            (lambda t, s, d, l: _rhs_eq4(t, s, d, l, gravity=0.0), "gravity is missing in dv/dt"),
+            (lambda t, s, d, l: _rhs_eq4(t, s, d, l, gravity=_G_SI),
+             "off by a factor of g: in the dimensionless Eq. 4 gravity is -1, not -9.81"),
+            (lambda t, s, d, l: _rhs_eq4(t, s, d, l, drag_power=2.0),
+             "the force is proportional to q^2: the components are q u and q v, not q^2 u")],
+        fallback="not yet: return [u, v, du/dt, dv/dt] with Eq. 4 for du/dt and dv/dt"),
+    "02.2": Check(
+        "quadratic_range(eps_d, theta, zeta) with solve_ivp and a landing event", "function",
+        lambda e, th, z: pl.flight_range(pl.QuadraticAero(eps_d=e), th, z),
+        atol=1e-7, rtol=1e-6, probes=((0.5, 0.7, 0.0), (1.0, 0.6, -0.3), (0.2, 1.0, 0.1)),
+        mistakes=lambda: [
+            (lambda e, th, z: formulas.vacuum_range(th, z),
+             "right in vacuum but not with drag: pass eps_d to your right-hand side"),
+            (lambda e, th, z: pl.flight_range(pl.LinearAero(alpha=e), th, z),
+             "that is the linearized model (Eq. 9); use the quadratic law Eq. 4"),
+            (lambda e, th, z: 0.0,
+             "your landing event fires at launch: give it direction = -1 and terminal = True"),
+            (lambda e, th, z: pl.flight_range(pl.QuadraticAero(eps_d=e), th, 0.0),
+             "your range ignores zeta: the event function is y - zeta")],
+        near=(1e-2, ("close, but not to full precision: take the landing point from the event "
+                     "(sol.y_events), not from a time grid, and use rtol=1e-10")),
+        fallback="not yet: integrate rhs from t = 0 with an event y - zeta (terminal, "
+                 "direction -1); the range is x at the event"),
+    "02.3": Check(
+        "optimum angle of the quadratic law at eps_D = 1 by grid-then-refine (radians)", "number",
+        lambda: _opt(pl.QuadraticAero(eps_d=1.0)).theta, unit="rad", atol=1e-6,
+        mistakes=lambda: [
+            (math.pi / 4, "right in vacuum but not with drag: search the quadratic-law range"),
+            (_opt(pl.LinearAero(alpha=1.0)).theta,
+             "that is the optimum of the wrong model: the linearized Eq. 9, not the quadratic law"),
+            (formulas.cohen_angle(1.0), "that is Cohen's approximation Eq. 14, not the optimum")],
+        near=(math.radians(0.9), _GRID),
+        fallback="not yet: the largest range over angles in [0, pi/2] of the quadratic law, eps_D = 1"),
+    "02.4": Check(
+        "initial slope dtheta_opt/deps_D of the quadratic law, Richardson, h = 0.01", "number",
+        lambda: pl.initial_slope(_quadratic_drag_theta, h=0.01), unit="rad", atol=2e-5, rtol=0,
+        mistakes=lambda: [
+            (-0.08994, "that is the slope printed in the paper (erratum 8): compute it"),
+            (0.08994, "that is the slope printed in the paper (erratum 8): compute it"),
+            (-math.sqrt(2) / 6, "that is the slope of the wrong model: the linearized Eq. 13, -sqrt(2)/6"),
+            (_slope(_quadratic_drag_theta, 0.01),
+             ("that is a one-sided difference quotient, whose error is O(h): extrapolate, "
+              "2 s(h) - s(2h)")),
+            (_slope(_quadratic_drag_theta, 0.02),
+             "that is the difference quotient s(2h); extrapolate: 2 s(h) - s(2h)")],
+        fallback="not yet: s(h) = (theta(h) - theta(0))/h; Richardson: 2 s(h) - s(2h)"),
+    "02.5": Check(
+        "which model lowers the optimum more at eps = 1: 'linear' or 'quadratic'?", "choice",
+        lambda: "linear" if _opt(pl.LinearAero(alpha=1.0)).theta
+        < _opt(pl.QuadraticAero(eps_d=1.0)).theta else "quadratic",
+        labels=("linear", "quadratic"),
+        fallback="not this one: compare the two optima (lesson 02, section 4)"),
+}

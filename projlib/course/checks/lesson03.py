@@ -1,0 +1,86 @@
+"""The checks of lesson 03 (lift): exercise id -> Check."""
+import math
+
+import numpy as np
+
+import projlib as pl
+
+from ...paper import formulas
+from .core import (
+    Check,
+    _curve_judge,
+    _opt,
+)
+
+
+def _linear_xy(alpha, beta, theta, t, lift_sign=1.0):
+    """Eq. 9 in closed form: w' = -(alpha - i beta) w - i, z = x + i y."""
+    t = np.asarray(t, dtype=float)
+    kappa = complex(alpha, -lift_sign * beta)
+    w0 = complex(math.cos(theta), math.sin(theta))
+    if kappa == 0:
+        z = w0 * t - 0.5j * t * t
+    else:
+        z = (w0 + 1j / kappa) * (-np.expm1(-kappa * t)) / kappa - 1j * t / kappa
+    return np.array([z.real, z.imag])
+
+
+def _eq16_no_clip(beta):
+    with np.errstate(invalid="ignore"):
+        return float(np.arccos((beta + math.sqrt(beta * beta + 8.0)) / 4.0))
+
+
+def _loop_beta(theta):
+    from scipy.optimize import brentq
+    return brentq(lambda b: formulas.lift_only_range(b, theta), 0.05, 1.0, xtol=1e-14)
+
+
+def _lift_curve():
+    return [("beta = 1.5", lambda th: formulas.lift_only_range(1.5, th))]
+
+
+_EQ16_CLIP = "for beta > 1 the arccos argument exceeds 1: there the best throw is flat, theta = 0"
+
+
+CHECKS = {
+    "03.1": Check(
+        "eq16(beta): optimum angle with lift alone (radians)", "function",
+        formulas.lift_only_optimum_angle, unit="rad", atol=1e-12, rtol=1e-12,
+        probes=((0.1,), (0.5,), (0.9,), (1.0,), (1.5,)),
+        mistakes=lambda: [
+            (_eq16_no_clip, _EQ16_CLIP),
+            (lambda b: math.acos((b + math.sqrt(b * b + 8.0)) / 4.0), _EQ16_CLIP),
+            (lambda b: float(np.arccos((-b + math.sqrt(b * b + 8.0)) / 4.0)),
+             "sign error: lift lowers the optimum, so theta_opt falls as beta grows")],
+        fallback="not yet: Eq. 16, cos(theta_opt) = (beta + sqrt(beta^2 + 8))/4"),
+    "03.2": Check(
+        "linear_flight(alpha, beta, theta, t): Eq. 9 in closed form", "function",
+        lambda a, b, th, t: _linear_xy(a, b, th, t), atol=1e-10, rtol=1e-10,
+        probes=((0.3, 0.2, 0.8, np.linspace(0.0, 1.2, 7)), (0.0, 0.5, 0.5, np.linspace(0.0, 1.0, 5)),
+                (0.5, 0.0, 1.0, np.linspace(0.0, 1.5, 4))),
+        mistakes=lambda: [
+            (lambda a, b, th, t: _linear_xy(a, b, th, t, lift_sign=-1.0),
+             "sign error in the lift: backspin lifts, dv/dt = -alpha v + beta u - 1"),
+            (lambda a, b, th, t: _linear_xy(0.0, 0.0, th, t),
+             "right in vacuum but not with drag and lift: include alpha and beta"),
+            (lambda a, b, th, t: _linear_xy(a, b, th, t)[::-1],
+             "x and y are swapped: return (x, y)")],
+        fallback="not yet: with w = u + iv, dw/dt = -(alpha - i beta) w - i; integrate twice"),
+    "03.3": Check(
+        "quadratic-law minus Eq. 16 optimum at eps_L = 0.5 (degrees)", "number",
+        lambda: math.degrees(_opt(pl.QuadraticAero(eps_l=0.5)).theta
+                             - formulas.lift_only_optimum_angle(0.5)),
+        unit="deg", atol=1e-6,
+        mistakes=lambda: [(0.0, ("the two optima are close but not equal: compute both to "
+                                 "full precision and subtract"))],
+        fallback="not yet: pl.optimum_angle(pl.QuadraticAero(eps_l=0.5)) minus Eq. 16 at beta = 0.5"),
+    "03.4": Check(
+        "smallest beta at which the 85-degree flight lands behind the thrower", "number",
+        lambda: _loop_beta(math.radians(85.0)), atol=1e-8,
+        near=(0.02, ("close, but not to the tolerance: the grid is too coarse, refine with a "
+                     "root finder (scipy.optimize.brentq)")),
+        fallback="not yet: find the root in beta of formulas.lift_only_range(beta, 85 deg)"),
+    "03.5": Check(
+        "figure: Eq. 15 range against angle for beta = 1.5", "figure", None,
+        judge=_curve_judge(_lift_curve, what="range curve")),
+}

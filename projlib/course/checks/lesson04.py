@@ -1,0 +1,67 @@
+"""The checks of lesson 04 (drag and lift combined): exercise id -> Check."""
+import math
+
+import numpy as np
+
+import projlib as pl
+
+from ...paper import formulas
+from .core import (
+    Check,
+    _opt,
+)
+
+
+def _eq13_first_order(alpha, r):
+    return math.pi / 4 - alpha * (math.sqrt(2) / 6 + math.sqrt(2) / 4 * r)
+
+
+def _order_of_error(r, a1=0.01):
+    def err(a):
+        return abs(formulas.perturbation_optimum_angle(a, r)
+                   - _opt(pl.LinearAero(alpha=a, beta=r * a)).theta)
+    return math.log2(err(2 * a1) / err(a1))
+
+
+def _straight_line_r():
+    ser = pl.perturbation.series(2)
+    coeffs = [float(ser.coefficient("theta_opt", 2, k)) for k in (2, 1, 0)]
+    return float(max(np.roots(coeffs).real))
+
+
+CHECKS = {
+    "04.1": Check(
+        "eq13(alpha, r): the second-order optimum angle (radians)", "function",
+        formulas.perturbation_optimum_angle, unit="rad", atol=1e-12, rtol=1e-12,
+        probes=((0.1, 0.0), (0.3, 1.0), (0.5, 2.0), (0.2, 0.5)),
+        mistakes=lambda: [
+            (_eq13_first_order, "only the first order: add the alpha^2 term of Eq. 13"),
+            (lambda a, r: formulas.perturbation_optimum_angle(a, -r),
+             "sign error in the lift terms (r): lift lowers the optimum at first order")],
+        fallback="not yet: Eq. 13, pi/4 - alpha (sqrt2/6 + sqrt2/4 r) + alpha^2 (1/9 + r/6 - r^2/8)"),
+    "04.2": Check(
+        "the r at which Eq. 13 is a straight line in alpha", "number", _straight_line_r,
+        atol=1e-9,
+        mistakes=lambda: [(float(min(np.roots([-1 / 8, 1 / 6, 1 / 9]).real)),
+                           "that root is negative; the lift-to-drag ratio r is positive")],
+        fallback="not yet: solve 1/9 + r/6 - r^2/8 = 0 for r"),
+    "04.3": Check(
+        "optimum angle of the quadratic law, eps_D = eps_L = 0.5 (degrees)", "number",
+        lambda: _opt(pl.QuadraticAero(eps_d=0.5, eps_l=0.5)).theta_deg, unit="deg", atol=1e-5,
+        mistakes=lambda: [
+            (_opt(pl.LinearAero(alpha=0.5, beta=0.5)).theta_deg,
+             "that is the optimum of the wrong model: the linearized Eq. 9"),
+            (math.degrees(formulas.perturbation_optimum_angle(0.5, 1.0)),
+             "that is Eq. 13, an approximation for the linearized model"),
+            (_opt(pl.QuadraticAero(eps_d=0.5)).theta_deg, "include the lift eps_L as well"),
+            (45.0, "right in vacuum but not with drag and lift")],
+        fallback="not yet: pl.optimum_angle of pl.QuadraticAero with both coefficients"),
+    "04.4": Check(
+        "measured order p of Eq. 13's error at r = 1 (alpha = 0.01, 0.02)", "number",
+        lambda: _order_of_error(1.0), atol=1e-3,
+        mistakes=lambda: [
+            (_order_of_error(1.0) * math.log(2.0),
+             "you used the natural log: alpha doubles, so p = log2(e(2 alpha)/e(alpha))"),
+            (2.0 ** _order_of_error(1.0), "that is the ratio of the errors, not the exponent p")],
+        fallback="not yet: p = log2(e(0.02)/e(0.01)), e = |Eq. 13 - numerical optimum|"),
+}

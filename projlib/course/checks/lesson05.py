@@ -1,0 +1,115 @@
+"""The checks of lesson 05 (perturbation series): exercise id -> Check."""
+import math
+
+import numpy as np
+
+import projlib as pl
+
+from .core import (
+    _NOT_DONE,
+    Check,
+    _close,
+    _generic_hint,
+    _opt,
+)
+
+
+def _lowest_order(alpha, r, tol_deg):
+    numerical = _opt(pl.LinearAero(alpha=alpha, beta=r * alpha)).theta_deg
+    for n in range(1, 9):
+        if abs(math.degrees(pl.perturbation.optimum_angle(alpha, r, order=n)) - numerical) < tol_deg:
+            return n
+    return None
+
+
+def _sympy_at(expr, points):
+    """A sympy expression in u, v, r evaluated at points (matched by symbol name)."""
+    import sympy as sp
+    if not isinstance(expr, sp.Basic):
+        raise TypeError(f"expected a sympy expression, got {type(expr).__name__}")
+    names = {s.name: s for s in expr.free_symbols}
+    unknown = set(names) - {"u", "v", "r"}
+    if unknown:
+        raise ValueError(f"unexpected symbols {sorted(unknown)}: use only u, v and r")
+    out = []
+    for u, v, r in points:
+        subs = {names[k]: val for k, val in (("u", u), ("v", v), ("r", r)) if k in names}
+        out.append(float(expr.subs(subs)))
+    return np.array(out)
+
+
+_UVR = ((math.cos(0.3), math.sin(0.3), 0.0), (math.cos(0.8), math.sin(0.8), 1.0),
+        (math.cos(1.1), math.sin(1.1), 2.5), (0.6, 0.8, 0.5))
+
+
+def _sympy_check(reference, mistakes):
+    def judge(answer):
+        import sympy as sp
+        if answer is None or not isinstance(answer, (sp.Basic, int, float)):
+            return False, f"expected a sympy expression in u, v, r, got {type(answer).__name__}"
+        try:
+            value = _sympy_at(sp.sympify(answer), _UVR)
+        except NotImplementedError:
+            return False, _NOT_DONE
+        except (TypeError, ValueError) as exc:
+            return False, str(exc)
+        expected = _sympy_at(reference(), _UVR)
+        if _close(value, expected, 1e-12, 1e-12):
+            return True, None
+        for wrong, hint in mistakes():
+            if _close(value, _sympy_at(wrong, _UVR), 1e-12, 1e-12):
+                return False, hint
+        return False, (_generic_hint(value, expected, None, 1e-12, 1e-12)
+                       or "not yet: solve y(T0 + alpha T1) = 0 to first order in alpha for T1")
+    return judge
+
+
+def _series1():
+    return pl.perturbation.series(1)
+
+
+def _t1():
+    return _series1().T_coefficients[1]
+
+
+def _t1_mistakes():
+    s = _series1()
+    y1 = sp_coeff(s.y, s.symbols.alpha, 1)
+    return [(y1.subs(s.symbols.t, s.T_coefficients[0]),
+             "that is y_1(T_0); divide by -dy_0/dt at T_0 to get T_1")]
+
+
+def sp_coeff(expr, symbol, k):
+    import sympy as sp
+    return sp.expand(expr).coeff(symbol, k)
+
+
+def _eq16_taylor(k):
+    import sympy as sp
+    b = sp.Symbol("b")
+    return float(sp.series(sp.acos((b + sp.sqrt(b ** 2 + 8)) / 4), b, 0, k + 1)
+                 .removeO().coeff(b, k))
+
+
+CHECKS = {
+    "05.1": Check(
+        "coefficient of alpha^2 in theta_opt at r = 1", "number",
+        lambda: float(pl.perturbation.series(2).theta_coefficients[2].subs(
+            pl.perturbation.series(2).symbols.r, 1)), atol=1e-12,
+        mistakes=lambda: [(1 / 9, "that is the drag-only coefficient: substitute r = 1")],
+        fallback="not yet: take theta_coefficients[2] of perturbation.series(2) at r = 1"),
+    "05.2": Check(
+        "T1: first-order flight time derived with sympy", "custom", None,
+        judge=_sympy_check(_t1, _t1_mistakes)),
+    "05.3": Check(
+        "coefficient of beta^3 in the Taylor series of Eq. 16", "number",
+        lambda: _eq16_taylor(3), atol=1e-12,
+        mistakes=lambda: [(_eq16_taylor(2), "that is the beta^2 coefficient; expand one order more"),
+                          (_eq16_taylor(1), "that is the beta^1 coefficient; expand to beta^3")],
+        fallback="not yet: sympy.series(acos((b + sqrt(b**2 + 8))/4), b, 0, 4)"),
+    "05.4": Check(
+        "lowest order within 0.2 degree at alpha = 0.4, r = 0.5", "choice",
+        lambda: _lowest_order(0.4, 0.5, 0.2),
+        fallback="not this one: compare perturbation.optimum_angle(0.4, 0.5, order=n) with the "
+                 "numerical optimum for n = 1, 2, 3, ..."),
+}
