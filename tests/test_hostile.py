@@ -277,7 +277,7 @@ def test_row_8_a_flight_of_95_dips_is_followed_to_its_landing():
 def test_row_8_a_flight_too_long_to_follow_gives_up_without_saying_never():
     from projlib.flight.flights import _land
     res = _land(Q(0.002, 1.3), complex(math.cos(0.8), math.sin(0.8)), -0.77, max_steps=1000)
-    assert res.status is pl._landing.Status.LOOP_LIMIT and res.steps == 1001
+    assert res.status is pl.core.landing.Status.LOOP_LIMIT and res.steps == 1001
     with pytest.raises(pl.errors.TooManyLoopsError, match="gave up.*may still land"):
         raise res.error()
 
