@@ -25,7 +25,7 @@ from pathlib import Path
 
 from ..errors import ParameterError, ProjlibError
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]      # the repository: projlib/course/ is two levels down
 SOURCE = ROOT / "exercises" / "source"
 STUDENT = ROOT / "exercises" / "student"
 COURSE = "projlib"
