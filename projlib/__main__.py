@@ -143,14 +143,14 @@ def build_parser():
             "projlib.sports: eps_D and eps_L at the typical speed and spin (Eq. 6), the "
             "dimensionless optimum (quadratic law, level landing, no run-up) and the SI "
             "optimum with the preset's release height and run-up.  Sources: "
-            "projlib/sports_data.py.", 78))
+            "projlib/sports/data.py.", 78))
     pre.add_argument("--altitude", type=_finite_float, default=0.0, metavar="M",
                      help="altitude in metres for the standard-atmosphere air density "
                           "(default 0)")
     pre.add_argument("--json", action="store_true", help="print one JSON list instead of text")
     pre.add_argument("--csv", metavar="FILE", help="also write the table as CSV to FILE")
 
-    from . import instructor  # nbgrader itself is imported only when a command runs
+    from .course import instructor  # nbgrader itself is imported only when a command runs
     instructor.add_parser(sub)
     return parser
 
@@ -165,7 +165,7 @@ def _version():
 
 # ---------------------------------------------------------------------------
 def _cmd_figures(args):
-    from . import plotting
+    from .course import plotting
     paths = plotting.save_all(args.out, formats=tuple(dict.fromkeys(args.format)), dpi=args.dpi)
     for p in paths:
         print(p)
@@ -236,7 +236,7 @@ def _cmd_presets(args):
 
 
 def _cmd_exercises(args):
-    from . import instructor
+    from .course import instructor
     return instructor.run(args)
 
 

@@ -23,9 +23,9 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import ParameterError, ProjlibError
+from ..errors import ParameterError, ProjlibError
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]      # the repository: projlib/course/ is two levels down
 SOURCE = ROOT / "exercises" / "source"
 STUDENT = ROOT / "exercises" / "student"
 COURSE = "projlib"
@@ -56,7 +56,7 @@ def _batch(course, generate=(), autograde=(), timeout=30.0):
            "autograde": [list(pair) for pair in autograde], "timeout": float(timeout)}
     job_file = Path(course) / "projlib_job.json"
     job_file.write_text(json.dumps(job), encoding="utf-8")
-    cmd = [sys.executable, "-m", "projlib.instructor", str(job_file)]
+    cmd = [sys.executable, "-m", "projlib.course.instructor", str(job_file)]
     proc = subprocess.run(cmd, cwd=course, env=_nbgrader_env(), capture_output=True, text=True,
                           check=False)
     if proc.returncode != 0:

@@ -1,7 +1,7 @@
-"""Figures that the lessons draw once (the paper's Figures 1-5 live in :mod:`projlib.plotting`).
+"""Figures that the lessons draw once (the paper's Figures 1-5 live in :mod:`projlib.course.plotting`).
 
 A plotting module (matplotlib): every function returns a
-:class:`projlib.plotting.CourseFigure`, which a notebook cell shows as its value.
+:class:`projlib.course.plotting.CourseFigure`, which a notebook cell shows as its value.
 """
 import math
 
@@ -10,8 +10,9 @@ from matplotlib.patches import Circle, FancyArrowPatch
 
 import projlib as pl
 
-from . import formulas, lesson_tools, plotting
-from ._validate import check_real
+from ..core.validate import check_real
+from ..paper import formulas
+from . import lesson_tools, plotting
 
 _BLUE, _VERMILLION = plotting.OKABE_ITO["blue"], plotting.OKABE_ITO["vermillion"]
 

@@ -28,7 +28,7 @@ rounds past 1 and gives NaN unless clipped (erratum 13).
 accurate to a few units in the last place and a safeguarded Newton iteration
 on Eq. 19 elsewhere.
 
-Its limits GAMMA_MAX and ZETA_MIN are projlib._limits', shared with optimum_angle.  It
+Its limits GAMMA_MAX and ZETA_MIN are projlib.core.limits', shared with optimum_angle.  It
 imports no other projlib physics (and scipy only lazily, in
 :func:`brute_force_optimum`).
 """
@@ -36,9 +36,9 @@ import math
 import numbers
 from dataclasses import dataclass
 
-from ._limits import GAMMA_MAX, ZETA_MIN  # one range per parameter, shared with optimum
-from ._validate import check_angle, check_real
-from .errors import ConvergenceError, NoLandingError, ParameterError
+from ..core.limits import GAMMA_MAX, ZETA_MIN  # one range per parameter, shared with optimum
+from ..core.validate import check_angle, check_real
+from ..errors import ConvergenceError, NoLandingError, ParameterError
 
 __all__ = [
     "GAMMA_MAX", "ZETA_MIN", "RunUpOptimum",

@@ -24,9 +24,9 @@ import math
 
 import numpy as np
 
-from ._limits import MAX_COEFFICIENT, ZETA_MIN
-from ._validate import check_angle, check_real
-from .errors import NoLandingError, ParameterError
+from ..core.limits import MAX_COEFFICIENT, ZETA_MIN
+from ..core.validate import check_angle, check_real
+from ..errors import NoLandingError, ParameterError
 
 __all__ = [
     "vacuum_optimum_angle", "vacuum_range", "vacuum_flight_time", "vacuum_max_range",
@@ -115,7 +115,7 @@ def vacuum_optimum_angle(zeta=0.0):
     ----------
     zeta : float
         Landing height minus launch height, in units of q_i**2/g, in [-1000, 1/2]
-        (``projlib._limits.ZETA_MIN`` to 1/2).
+        (``projlib.core.limits.ZETA_MIN`` to 1/2).
         At ``zeta = 1/2`` (the apex of a vertical launch) the only angle that
         reaches the landing height is pi/2, which is returned (with range 0).
 

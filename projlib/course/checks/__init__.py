@@ -1,0 +1,29 @@
+"""Feedback for the exercises: ``check("02.3", answer)`` prints ✓ or a hint.
+
+A hint names the likely mistake -- degrees where radians are expected, a sign
+error, a factor of 2 or g, right in vacuum but not with drag, the optimum of the
+wrong model, a grid too coarse, the wrong shape or type -- and never shows the
+expected value.  Expected values are computed by projlib when ``check`` runs;
+none is stored here.
+
+The machinery (Check, the verdicts, feedback, check) is core.py; each lesson's
+checks are a table in lesson01.py ... lesson07.py: a new exercise check is an
+entry there.
+
+>>> import math
+>>> import projlib as pl
+>>> check("01.1", 45.0)
+✗ 01.1: that is the level-ground optimum (zeta = 0); pass the landing height zeta = -0.3
+False
+>>> check("01.1", pl.optimum_angle(pl.Vacuum(), zeta=-0.3).theta_deg)
+✓ 01.1: correct
+True
+"""
+from . import lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07
+from .core import CHECKS, check, feedback
+
+__all__ = ["CHECKS", "check", "feedback"]
+
+for _lesson in (lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07):
+    CHECKS.update(_lesson.CHECKS)
+del _lesson
