@@ -3,6 +3,7 @@ general search it replaces, and its self-checks."""
 import json
 import math
 import pathlib
+import warnings
 
 import numpy as np
 import pytest
@@ -184,3 +185,12 @@ def test_vectorised_ranges_match_the_high_precision_reference(entry):
     th = np.array([0.2, entry["theta"], 1.0])
     got = model.exact_ranges(th, entry["zeta"])
     assert got[1] == pytest.approx(float(entry["value"]), rel=1e-13, abs=0.0)
+
+
+def test_vectorised_ranges_with_air_below_rounding_are_the_vacuums_without_a_warning():
+    # a subnormal alpha made c0 = (kappa w0 + i)/kappa overflow ("overflow in divide")
+    th = np.linspace(0.0, math.pi / 2, 37)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        got = curves.range_curve(pl.LinearAero(2.225073858507e-311, 0.0), th, 0.0)
+    np.testing.assert_allclose(got, np.sin(2 * th), rtol=1e-15, atol=1e-16)

@@ -606,7 +606,10 @@ def ranges(alpha, beta, thetas, zeta):
     T = np.array([time_guess(alpha, beta, complex(cc, ss), zeta) or 0.0
                   for cc, ss in zip(c[idx], s[idx])])
     idx, t = idx[T > 0.0], T[T > 0.0]
-    if idx.size and k != 0:
+    # air below rounding (alpha T, beta T < 1e-17; |kappa| may even be subnormal):
+    # every angle takes land_linear's exact vacuum landing below
+    negligible = (alpha + beta) * (1.0 + math.sqrt(1.0 + 2.0 * abs(zeta))) < 1e-17
+    if idx.size and k != 0 and not negligible:
         w = c[idx] + 1j * s[idx]
         # kappa w0 + i as _kappa_w0_plus_i (u >= 0, |w0| = 1)
         c0k = (alpha * w.real + beta * w.imag) + 1j * (
