@@ -22,7 +22,8 @@ help:
 	@echo "make present NB=06_runup   serve one lesson as a Voila app (code hidden) on 127.0.0.1"
 	@echo "make test       run all tests: library, nbval on lessons and exercises, the browser suite"
 	@echo "make test-baseline   nbval on lessons and keys with numpy's baseline kernels (part of make test)"
-	@echo "make lint       ruff (pyflakes, bugbear, pyupgrade, isort; pyproject [tool.ruff])"
+	@echo "make lint       ruff (pyflakes, bugbear, pyupgrade, isort, mccabe <= 10), lint-imports"
+	@echo "                (layer contracts, pyproject [tool.importlinter]), tests/test_architecture.py"
 	@echo "make notebooks  re-execute notebooks/*.ipynb in place (store fresh outputs)"
 	@echo "make figures    write the paper's figures to figures/ (PNG and SVG)"
 	@echo "make bench      run the benchmarks (benchmarks/run.py)"
@@ -75,8 +76,12 @@ test-baseline: install
 		print('numpy baseline kernels only:', ' '.join(m.__cpu_baseline__), '(off: $(NPY_DISPATCHED))')"
 	NPY_DISABLE_CPU_FEATURES="$(NPY_DISPATCHED)" $(BIN)/python -m pytest --nbval --nbval-current-env notebooks exercises/source
 
+# ruff (with mccabe's complexity limit), the import-boundary contracts, and the check that no
+# module takes another module's private (underscore) names (tests/test_architecture.py)
 lint: $(STAMP)
 	$(BIN)/ruff check projlib tests benchmarks
+	$(BIN)/lint-imports
+	$(BIN)/python -m pytest -q tests/test_architecture.py
 
 notebooks: $(STAMP)
 	@if ls notebooks/*.ipynb >/dev/null 2>&1; then \

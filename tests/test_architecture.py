@@ -1,0 +1,164 @@
+"""Module boundaries that import-linter does not see (``make lint`` runs this file).
+
+A name that starts with one underscore is private to the module that defines it: no other
+module imports it (``from .x import _y``, ``from projlib.x import _y``, ``import projlib._x``)
+or reaches it as an attribute (``x._y``, ``obj._aux._integrator``), and that holds for other
+libraries' private names too (scipy's ``ode._integrator``).  ``X._name`` is allowed only where
+X is ``self``, ``cls``, ``super()`` or a class or function the same module defines; dunders
+(``__name__``) are public.  The few public underscore APIs are listed in ``PUBLIC_UNDERSCORE``.
+
+Run on its own: ``python -m pytest -q tests/test_architecture.py`` (each violation is
+reported as ``path:line: message``).
+"""
+import ast
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGE = ROOT / "projlib"
+
+# underscore names that are public API of their library, not private state
+PUBLIC_UNDERSCORE = {
+    # collections.namedtuple / typing.NamedTuple (documented with an underscore so as not
+    # to clash with field names)
+    "_replace", "_asdict", "_fields", "_field_defaults", "_make",
+}
+OWNERS = {"self", "cls"}
+ATTRIBUTE_FUNCTIONS = {"getattr", "setattr", "hasattr", "delattr"}
+
+
+def _is_private(name):
+    return (name.startswith("_") and not (name.startswith("__") and name.endswith("__"))
+            and name not in PUBLIC_UNDERSCORE)
+
+
+def _module_own_names(tree):
+    """Classes and functions the module itself defines (at any depth): X._name on them is
+    the module reaching into its own code."""
+    return {node.name for node in ast.walk(tree)
+            if isinstance(node, ast.ClassDef | ast.FunctionDef | ast.AsyncFunctionDef)}
+
+
+def _is_owner(node, own):
+    if isinstance(node, ast.Name):
+        return node.id in OWNERS or node.id in own
+    # super()._name: the class's own machinery
+    return (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+            and node.func.id == "super")
+
+
+def _describe(node):
+    """A short source form of an attribute chain's owner, for the message."""
+    try:
+        return ast.unparse(node)
+    except Exception:  # pragma: no cover - ast.unparse handles every expression
+        return type(node).__name__
+
+
+def _import_from(node):
+    if node.module == "__future__":
+        return []
+    module = "." * node.level + (node.module or "")
+    found = []
+    if any(_is_private(p) for p in (node.module or "").split(".") if p):
+        found.append((node.lineno, f"imports from private module {module}"))
+    found += [(node.lineno, f"imports private name {alias.name} from {module}")
+              for alias in node.names if _is_private(alias.name)]
+    return found
+
+
+def _import(node):
+    return [(node.lineno, f"imports private module {alias.name}") for alias in node.names
+            if any(_is_private(p) for p in alias.name.split("."))]
+
+
+def _attribute(node, own):
+    if _is_private(node.attr) and not _is_owner(node.value, own):
+        return [(node.lineno, f"reaches private attribute {_describe(node.value)}.{node.attr}")]
+    return []
+
+
+def _attribute_function(node, own):
+    """getattr(solver, "_integrator"): the same reach, spelt as a string."""
+    if not (isinstance(node.func, ast.Name) and node.func.id in ATTRIBUTE_FUNCTIONS
+            and len(node.args) >= 2):
+        return []
+    obj, name = node.args[:2]
+    if (isinstance(name, ast.Constant) and isinstance(name.value, str)
+            and _is_private(name.value) and not _is_owner(obj, own)):
+        return [(node.lineno, f"reaches private attribute {_describe(obj)}.{name.value}"
+                              f" through {node.func.id}()")]
+    return []
+
+
+def private_name_violations(source, filename="<string>"):
+    """``(line, message)`` for each private name the code takes from another module."""
+    tree = ast.parse(source, filename)
+    own = _module_own_names(tree)
+    found = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            found += _import_from(node)
+        elif isinstance(node, ast.Import):
+            found += _import(node)
+        elif isinstance(node, ast.Attribute):
+            found += _attribute(node, own)
+        elif isinstance(node, ast.Call):
+            found += _attribute_function(node, own)
+    return sorted(found)
+
+
+def violations_under(folder):
+    """``path:line: message`` for every ``*.py`` file below ``folder``."""
+    lines = []
+    for path in sorted(folder.rglob("*.py")):
+        rel = path.relative_to(ROOT)
+        for line, message in private_name_violations(path.read_text(), str(rel)):
+            lines.append(f"{rel}:{line}: {message}")
+    return lines
+
+
+# --- the checker itself ---------------------------------------------------------------
+
+@pytest.mark.parametrize("source", [
+    "from .flights import _check_model\n",
+    "from ..flight.flights import flight_range, _land\n",
+    "from projlib.paper.formulas import _alpha_beta\n",
+    "import projlib._private\n",
+    "from projlib._private import thing\n",
+    "from . import flights\nflights._land(1)\n",
+    "import projlib as pl\npl.flight.flights._check_model(m)\n",
+    "def f(self):\n    return self._aux._integrator.first_step\n",
+    "def f(solver):\n    return solver._integrator\n",
+    "from scipy.integrate import ode\nr = ode(f)\nr._integrator.first_step = 0.1\n",
+    "def f(self):\n    return getattr(self._aux, '_integrator', None)\n",
+    "setattr(fig, '_alt', 'text')\n",
+])
+def test_the_checker_flags_a_private_name_taken_from_elsewhere(source):
+    assert private_name_violations(source)
+
+
+@pytest.mark.parametrize("source", [
+    "from ..core import ode as _ode\n_ode.integrate()\n",   # a private alias of a public module
+    "class A:\n    _cache = {}\n    def f(self):\n        return self._cache, A._cache\n",
+    "class A:\n    @classmethod\n    def f(cls):\n        return cls._x\n",
+    "class B(A):\n    def f(self):\n        return super()._g()\n",
+    "def _helper():\n    pass\n_helper()\n",
+    "p = point._replace(x=1)\nd = point._asdict()\nf = Point._fields\n",
+    "name = module.__name__\nfrom __future__ import annotations\n",
+    "def f(self):\n    return getattr(self, '_x', None), getattr(model, '__name__', '')\n",
+])
+def test_the_checker_allows_own_dunder_and_namedtuple_names(source):
+    assert private_name_violations(source) == []
+
+
+def test_the_checker_reports_the_line():
+    assert private_name_violations("import math\n\nfrom .x import _y\n")[0][0] == 3
+
+
+# --- the package ----------------------------------------------------------------------
+
+def test_no_projlib_module_takes_another_modules_private_names():
+    found = violations_under(PACKAGE)
+    assert not found, "private names used across modules:\n" + "\n".join(found)
