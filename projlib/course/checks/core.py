@@ -13,10 +13,10 @@ import projlib as pl
 __all__ = ["CHECKS", "Check", "check", "feedback"]
 
 #: g in m/s^2: a dimensional formula is off by this factor (or by its inverse).
-_G_SI = 9.81
+G_SI = 9.81
 _G_REL = 0.01            # 9.80665 and 9.8 count as "g" too
 
-_NOT_DONE = "not done yet: replace `raise NotImplementedError()` with your code"
+NOT_DONE = "not done yet: replace `raise NotImplementedError()` with your code"
 
 #: exercise id "NN.k" -> its Check, from the lesson modules (filled by
 #: projlib.course.checks, in lesson order).
@@ -24,7 +24,7 @@ CHECKS = {}
 
 
 # --------------------------------------------------------------------------- helpers
-def _close(a, e, atol, rtol):
+def close(a, e, atol, rtol):
     a, e = np.asarray(a, dtype=float), np.asarray(e, dtype=float)
     if a.shape != e.shape:
         return False
@@ -42,18 +42,35 @@ def _ratio_close(a, e, factor, rel):
     return bool(np.all(np.abs(a / e / factor - 1.0) <= rel))
 
 
+def _type_hint(answer):
+    """The hint for an answer of a type that is no number (None when it may be one)."""
+    if isinstance(answer, (bool, np.bool_)):
+        return f"expected a number, got a bool ({answer!r})"
+    if answer is None:
+        return "expected a number, got None: did the cell assign the variable (not just print it)?"
+    if isinstance(answer, str):
+        return "expected a number, got a string: do not format it, assign the float itself"
+    if callable(answer):
+        return "expected a number, got a function: call it and pass the result"
+    if isinstance(answer, complex) or np.iscomplexobj(answer):
+        return "expected a real number, got a complex one: a square root of a negative number?"
+    return None
+
+
+def _finite_hint(value):
+    """The hint for a float that is NaN or infinite (None for a finite one)."""
+    if math.isnan(value):
+        return "your answer is NaN: look for 0/0, sqrt or arccos of an out-of-range value"
+    if math.isinf(value):
+        return "your answer is infinite: look for a division by zero"
+    return None
+
+
 def _as_number(answer):
     """(float, None) or (None, hint) for an answer that should be one real number."""
-    if isinstance(answer, (bool, np.bool_)):
-        return None, f"expected a number, got a bool ({answer!r})"
-    if answer is None:
-        return None, "expected a number, got None: did the cell assign the variable (not just print it)?"
-    if isinstance(answer, str):
-        return None, "expected a number, got a string: do not format it, assign the float itself"
-    if callable(answer):
-        return None, "expected a number, got a function: call it and pass the result"
-    if isinstance(answer, complex) or np.iscomplexobj(answer):
-        return None, "expected a real number, got a complex one: a square root of a negative number?"
+    hint = _type_hint(answer)
+    if hint:
+        return None, hint
     if isinstance(answer, (list, tuple, np.ndarray)):
         arr = np.asarray(answer)
         if arr.size != 1:
@@ -64,35 +81,43 @@ def _as_number(answer):
         value = float(answer)
     except (TypeError, ValueError):
         return None, f"expected a number, got {type(answer).__name__}"
-    if math.isnan(value):
-        return None, "your answer is NaN: look for 0/0, sqrt or arccos of an out-of-range value"
-    if math.isinf(value):
-        return None, "your answer is infinite: look for a division by zero"
-    return value, None
+    hint = _finite_hint(value)
+    return (None, hint) if hint else (value, None)
 
 
-def _generic_hint(answer, expected, unit, atol, rtol):
-    """Hints that fit every numerical answer: units, sign, factor 2 or g."""
+def _unit_hint(answer, expected, unit, atol, rtol):
+    """Degrees for radians (or back), or the complement of the angle."""
     deg = 180.0 / math.pi
-    if unit == "rad" and _close(answer, np.asarray(expected) * deg, atol * deg, rtol):
+    expected = np.asarray(expected)
+    if unit == "rad" and close(answer, expected * deg, atol * deg, rtol):
         return "these look like degrees; radians are expected (use math.radians or .theta)"
-    if unit == "deg" and _close(answer, np.asarray(expected) / deg, atol / deg, rtol):
+    if unit == "deg" and close(answer, expected / deg, atol / deg, rtol):
         return "these look like radians; degrees are expected (use math.degrees or .theta_deg)"
-    if unit == "rad" and _close(answer, math.pi / 2 - np.asarray(expected), atol, rtol):
+    right_angle = {"rad": math.pi / 2, "deg": 90.0}.get(unit)
+    if right_angle is not None and close(answer, right_angle - expected, atol, rtol):
         return "this is the complement (90 deg minus the angle): measure the angle from the horizontal"
-    if unit == "deg" and _close(answer, 90.0 - np.asarray(expected), atol, rtol):
-        return "this is the complement (90 deg minus the angle): measure the angle from the horizontal"
-    if np.any(np.abs(np.asarray(expected)) > 1e-12):
-        if _close(answer, -np.asarray(expected), atol, rtol):
-            return "the sign is wrong: check the direction (up/down, forward/back) of each term"
-        for f, text in ((2.0, "twice"), (0.5, "half")):
-            if _ratio_close(answer, expected, f, max(rtol, 1e-6)):
-                return f"off by a factor of 2 (yours is {text} what it should be)"
-        for f in (_G_SI, 1.0 / _G_SI):
-            if _ratio_close(answer, expected, f, _G_REL):
-                return ("off by a factor of g: in the paper's dimensionless units g = 1 "
-                        "(lengths in q_i^2/g, times in q_i/g)")
     return None
+
+
+def _factor_hint(answer, expected, atol, rtol):
+    """The sign, a factor 2 or a factor g (for an expected value that is not zero)."""
+    if not np.any(np.abs(np.asarray(expected)) > 1e-12):
+        return None
+    if close(answer, -np.asarray(expected), atol, rtol):
+        return "the sign is wrong: check the direction (up/down, forward/back) of each term"
+    for f, text in ((2.0, "twice"), (0.5, "half")):
+        if _ratio_close(answer, expected, f, max(rtol, 1e-6)):
+            return f"off by a factor of 2 (yours is {text} what it should be)"
+    if any(_ratio_close(answer, expected, f, _G_REL) for f in (G_SI, 1.0 / G_SI)):
+        return ("off by a factor of g: in the paper's dimensionless units g = 1 "
+                "(lengths in q_i^2/g, times in q_i/g)")
+    return None
+
+
+def generic_hint(answer, expected, unit, atol, rtol):
+    """Hints that fit every numerical answer: units, sign, factor 2 or g."""
+    return (_unit_hint(answer, expected, unit, atol, rtol)
+            or _factor_hint(answer, expected, atol, rtol))
 
 
 @dataclass(frozen=True)
@@ -127,7 +152,7 @@ class Check:
 # ---------------------------------------------------------------------- the verdicts
 def _mistake_hint(candidates, value, atol, rtol):
     for wrong, hint in candidates:
-        if wrong is not None and _close(value, wrong, atol, rtol):
+        if wrong is not None and close(value, wrong, atol, rtol):
             return hint
     return None
 
@@ -143,7 +168,7 @@ def _call_all(func, probes):
         try:
             r = func(*args)
         except NotImplementedError:
-            return None, _NOT_DONE
+            return None, NOT_DONE
         except Exception as exc:  # noqa: BLE001 (the student's bug, reported, not raised)
             error = error or f"your function raised {type(exc).__name__} at {_args(args)}: {exc}"
             values.append(None)
@@ -174,7 +199,7 @@ def _same(values, cand, atol, rtol):
         if v is None or w is None:
             if v is not w:
                 return False
-        elif not _close(v, w, atol, rtol):
+        elif not close(v, w, atol, rtol):
             return False
     return True
 
@@ -189,16 +214,52 @@ def _verdict_number(c, answer):
     if hint:
         return False, hint
     expected = c.expected()
-    if _close(value, expected, c.atol, c.rtol):
+    if close(value, expected, c.atol, c.rtol):
         return True, None
     candidates = c.mistakes() if c.mistakes else []
     hint = (_mistake_hint(candidates, value, c.atol, c.rtol)
-            or _generic_hint(value, expected, c.unit, c.atol, c.rtol))
+            or generic_hint(value, expected, c.unit, c.atol, c.rtol))
     if hint:
         return False, hint
-    if c.near and _close(value, expected, c.near[0], 0.0):
+    if c.near and close(value, expected, c.near[0], 0.0):
         return False, c.near[1]
     return False, c.fallback
+
+
+def _shape_hint(c, values, expected):
+    """The first probe where the student's result has the wrong shape (None if none)."""
+    for args, v, e in zip(c.probes, values, expected):
+        if v is not None and v.shape != e.shape:
+            return (f"wrong shape at {_args(args)}: yours is {v.shape}, expected {e.shape}"
+                    + (" (return x and y as two arrays)" if e.ndim == 2 else ""))
+    return None
+
+
+def _function_mistake_hint(c, values):
+    """The hint of the known wrong function that gives the student's values at every probe."""
+    for wrong, hint in (c.mistakes() if c.mistakes else []):
+        if _same(values, _at_probes(wrong, c.probes), c.atol, c.rtol):
+            return hint
+    return None
+
+
+def _where_wrong_hint(c, values, expected, bad):
+    """Hints from where the values are wrong: the check's own, a generic one, NaN, near."""
+    hint = c.where_wrong(bad) if c.where_wrong else None
+    if hint:
+        return hint
+    flat_v = np.concatenate([v.ravel() for v in values])
+    flat_e = np.concatenate([e.ravel() for e in expected])
+    hint = generic_hint(flat_v, flat_e, c.unit, c.atol, c.rtol)
+    if hint:
+        return hint
+    nan = [args for args, v, e in zip(c.probes, values, expected)
+           if np.any(np.isnan(v) & ~np.isnan(e))]
+    if nan:
+        return f"your function returns NaN at {_args(nan[0])}, where the answer is a number"
+    if c.near and all(close(v, e, c.near[0], c.near[0]) for v, e in zip(values, expected)):
+        return c.near[1]
+    return None
 
 
 def _verdict_function(c, func):
@@ -208,33 +269,18 @@ def _verdict_function(c, func):
     if values is None:
         return False, error
     expected = [np.asarray(c.expected(*args), dtype=float) for args in c.probes]
-    for args, v, e in zip(c.probes, values, expected):
-        if v is not None and v.shape != e.shape:
-            return False, (f"wrong shape at {_args(args)}: yours is {v.shape}, expected {e.shape}"
-                           + (" (return x and y as two arrays)" if e.ndim == 2 else ""))
-    if _same(values, expected, c.atol, c.rtol):
-        return True, None
-    for wrong, hint in (c.mistakes() if c.mistakes else []):
-        if _same(values, _at_probes(wrong, c.probes), c.atol, c.rtol):
-            return False, hint
-    if error:
-        return False, error
-    bad = [args for args, v, e in zip(c.probes, values, expected) if not _close(v, e, c.atol, c.rtol)]
-    if c.where_wrong:
-        hint = c.where_wrong(bad)
-        if hint:
-            return False, hint
-    flat_v = np.concatenate([v.ravel() for v in values])
-    flat_e = np.concatenate([e.ravel() for e in expected])
-    hint = _generic_hint(flat_v, flat_e, c.unit, c.atol, c.rtol)
+    hint = _shape_hint(c, values, expected)
     if hint:
         return False, hint
-    nan = [args for args, v, e in zip(c.probes, values, expected)
-           if np.any(np.isnan(v) & ~np.isnan(e))]
-    if nan:
-        return False, f"your function returns NaN at {_args(nan[0])}, where the answer is a number"
-    if c.near and all(_close(v, e, c.near[0], c.near[0]) for v, e in zip(values, expected)):
-        return False, c.near[1]
+    if _same(values, expected, c.atol, c.rtol):
+        return True, None
+    hint = _function_mistake_hint(c, values) or error
+    if hint:
+        return False, hint
+    bad = [args for args, v, e in zip(c.probes, values, expected) if not close(v, e, c.atol, c.rtol)]
+    hint = _where_wrong_hint(c, values, expected, bad)
+    if hint:
+        return False, hint
     if len(bad) < len(c.probes):
         where = "; ".join(_args(a) for a in bad[:3])
         return False, f"right at some inputs but wrong at {where}. {c.fallback}"
@@ -268,7 +314,7 @@ def feedback(exercise, answer):
     try:
         ok, hint = verdict(c, answer)
     except NotImplementedError:
-        ok, hint = False, _NOT_DONE
+        ok, hint = False, NOT_DONE
     return ok, ("correct" if ok else hint)
 
 
@@ -283,12 +329,12 @@ def check(exercise, answer):
 
 
 # ------------------------------------------------------------------ reference values
-def _opt(model, zeta=0.0, gamma=0.0):
+def optimum(model, zeta=0.0, gamma=0.0):
     return pl.optimum_angle(model, zeta=zeta, gamma=gamma)
 
 
 # ---------------------------------------------------------------------- figures
-def _lines_of(fig):
+def lines_of(fig):
     from matplotlib.figure import Figure
     if hasattr(fig, "figure") and not isinstance(fig, Figure):      # an Axes
         fig = fig.figure
@@ -306,13 +352,13 @@ def _lines_of(fig):
     return lines, None
 
 
-def _curve_judge(curves, x_unit_deg=True, what="curve"):
+def curve_judge(curves, x_unit_deg=True, what="curve"):
     """A figure judge: each (name, f(x)) must be one line of the figure.
 
     x in degrees when ``x_unit_deg`` (f takes radians).
     """
     def judge(fig):
-        lines, hint = _lines_of(fig)
+        lines, hint = lines_of(fig)
         if hint:
             return False, hint
         data = [(np.asarray(ln.get_xdata(), dtype=float), np.asarray(ln.get_ydata(), dtype=float))
@@ -325,7 +371,7 @@ def _curve_judge(curves, x_unit_deg=True, what="curve"):
                     ref = np.array([f(xi) for xi in xr])
                 except Exception:  # noqa: BLE001, S112 (a curve that cannot be drawn there)
                     continue
-                if _close(y, ref, 1e-6, 1e-6):
+                if close(y, ref, 1e-6, 1e-6):
                     found = True
                     break
             if not found:

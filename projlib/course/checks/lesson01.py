@@ -6,8 +6,8 @@ import projlib as pl
 from ...paper import formulas
 from .core import (
     Check,
-    _curve_judge,
-    _opt,
+    curve_judge,
+    optimum,
 )
 
 
@@ -18,10 +18,10 @@ def _vacuum_curves():
 CHECKS = {
     "01.1": Check(
         "optimum angle in vacuum, zeta = -0.3 (degrees)", "number",
-        lambda: _opt(pl.Vacuum(), zeta=-0.3).theta_deg, unit="deg", atol=1e-6,
+        lambda: optimum(pl.Vacuum(), zeta=-0.3).theta_deg, unit="deg", atol=1e-6,
         mistakes=lambda: [
             (45.0, "that is the level-ground optimum (zeta = 0); pass the landing height zeta = -0.3"),
-            (_opt(pl.Vacuum(), zeta=0.3).theta_deg,
+            (optimum(pl.Vacuum(), zeta=0.3).theta_deg,
              "sign of zeta: landing below the launch point is zeta < 0")],
         fallback="not yet: use pl.optimum_angle with the Vacuum model and zeta"),
     "01.2": Check(
@@ -48,7 +48,7 @@ CHECKS = {
         fallback="not yet: solve sin^2(theta) = 1/(2 - 2 zeta) for zeta"),
     "01.4": Check(
         "figure: range against angle for zeta = 0 and zeta = -0.3", "figure", None,
-        judge=_curve_judge(_vacuum_curves, what="range curve")),
+        judge=curve_judge(_vacuum_curves, what="range curve")),
     "01.5": Check(
         "at zeta = -0.3, which flies farther: 30 or 60 degrees?", "choice",
         lambda: 30 if formulas.vacuum_range(math.radians(30), -0.3)

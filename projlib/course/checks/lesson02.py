@@ -5,9 +5,9 @@ import projlib as pl
 
 from ...paper import formulas
 from .core import (
-    _G_SI,
+    G_SI,
     Check,
-    _opt,
+    optimum,
 )
 
 
@@ -23,7 +23,7 @@ def _slope(angle_of, h):
 
 
 def _quadratic_drag_theta(e):
-    return _opt(pl.QuadraticAero(eps_d=e)).theta
+    return optimum(pl.QuadraticAero(eps_d=e)).theta
 
 
 _GRID = "close, but not to the tolerance: the grid is too coarse, refine around its best point"
@@ -41,7 +41,7 @@ CHECKS = {
             (lambda t, s, d, l: _rhs_eq4(t, s, d, l, lift_sign=-1.0),
              "sign error in the lift: backspin lifts, +eps_L q u in dv/dt (and -eps_L q v in du/dt)"),
             (lambda t, s, d, l: _rhs_eq4(t, s, d, l, gravity=0.0), "gravity is missing in dv/dt"),
-            (lambda t, s, d, l: _rhs_eq4(t, s, d, l, gravity=_G_SI),
+            (lambda t, s, d, l: _rhs_eq4(t, s, d, l, gravity=G_SI),
              "off by a factor of g: in the dimensionless Eq. 4 gravity is -1, not -9.81"),
             (lambda t, s, d, l: _rhs_eq4(t, s, d, l, drag_power=2.0),
              "the force is proportional to q^2: the components are q u and q v, not q^2 u")],
@@ -65,10 +65,10 @@ CHECKS = {
                  "direction -1); the range is x at the event"),
     "02.3": Check(
         "optimum angle of the quadratic law at eps_D = 1 by grid-then-refine (radians)", "number",
-        lambda: _opt(pl.QuadraticAero(eps_d=1.0)).theta, unit="rad", atol=1e-6,
+        lambda: optimum(pl.QuadraticAero(eps_d=1.0)).theta, unit="rad", atol=1e-6,
         mistakes=lambda: [
             (math.pi / 4, "right in vacuum but not with drag: search the quadratic-law range"),
-            (_opt(pl.LinearAero(alpha=1.0)).theta,
+            (optimum(pl.LinearAero(alpha=1.0)).theta,
              "that is the optimum of the wrong model: the linearized Eq. 9, not the quadratic law"),
             (formulas.cohen_angle(1.0), "that is Cohen's approximation Eq. 14, not the optimum")],
         near=(math.radians(0.9), _GRID),
@@ -88,8 +88,8 @@ CHECKS = {
         fallback="not yet: s(h) = (theta(h) - theta(0))/h; Richardson: 2 s(h) - s(2h)"),
     "02.5": Check(
         "which model lowers the optimum more at eps = 1: 'linear' or 'quadratic'?", "choice",
-        lambda: "linear" if _opt(pl.LinearAero(alpha=1.0)).theta
-        < _opt(pl.QuadraticAero(eps_d=1.0)).theta else "quadratic",
+        lambda: "linear" if optimum(pl.LinearAero(alpha=1.0)).theta
+        < optimum(pl.QuadraticAero(eps_d=1.0)).theta else "quadratic",
         labels=("linear", "quadratic"),
         fallback="not this one: compare the two optima (lesson 02, section 4)"),
 }

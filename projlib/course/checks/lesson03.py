@@ -8,8 +8,8 @@ import projlib as pl
 from ...paper import formulas
 from .core import (
     Check,
-    _curve_judge,
-    _opt,
+    curve_judge,
+    optimum,
 )
 
 
@@ -68,7 +68,7 @@ CHECKS = {
         fallback="not yet: with w = u + iv, dw/dt = -(alpha - i beta) w - i; integrate twice"),
     "03.3": Check(
         "quadratic-law minus Eq. 16 optimum at eps_L = 0.5 (degrees)", "number",
-        lambda: math.degrees(_opt(pl.QuadraticAero(eps_l=0.5)).theta
+        lambda: math.degrees(optimum(pl.QuadraticAero(eps_l=0.5)).theta
                              - formulas.lift_only_optimum_angle(0.5)),
         unit="deg", atol=1e-6,
         mistakes=lambda: [(0.0, ("the two optima are close but not equal: compute both to "
@@ -82,5 +82,5 @@ CHECKS = {
         fallback="not yet: find the root in beta of formulas.lift_only_range(beta, 85 deg)"),
     "03.5": Check(
         "figure: Eq. 15 range against angle for beta = 1.5", "figure", None,
-        judge=_curve_judge(_lift_curve, what="range curve")),
+        judge=curve_judge(_lift_curve, what="range curve")),
 }

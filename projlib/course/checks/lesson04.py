@@ -8,7 +8,7 @@ import projlib as pl
 from ...paper import formulas
 from .core import (
     Check,
-    _opt,
+    optimum,
 )
 
 
@@ -19,7 +19,7 @@ def _eq13_first_order(alpha, r):
 def _order_of_error(r, a1=0.01):
     def err(a):
         return abs(formulas.perturbation_optimum_angle(a, r)
-                   - _opt(pl.LinearAero(alpha=a, beta=r * a)).theta)
+                   - optimum(pl.LinearAero(alpha=a, beta=r * a)).theta)
     return math.log2(err(2 * a1) / err(a1))
 
 
@@ -47,13 +47,13 @@ CHECKS = {
         fallback="not yet: solve 1/9 + r/6 - r^2/8 = 0 for r"),
     "04.3": Check(
         "optimum angle of the quadratic law, eps_D = eps_L = 0.5 (degrees)", "number",
-        lambda: _opt(pl.QuadraticAero(eps_d=0.5, eps_l=0.5)).theta_deg, unit="deg", atol=1e-5,
+        lambda: optimum(pl.QuadraticAero(eps_d=0.5, eps_l=0.5)).theta_deg, unit="deg", atol=1e-5,
         mistakes=lambda: [
-            (_opt(pl.LinearAero(alpha=0.5, beta=0.5)).theta_deg,
+            (optimum(pl.LinearAero(alpha=0.5, beta=0.5)).theta_deg,
              "that is the optimum of the wrong model: the linearized Eq. 9"),
             (math.degrees(formulas.perturbation_optimum_angle(0.5, 1.0)),
              "that is Eq. 13, an approximation for the linearized model"),
-            (_opt(pl.QuadraticAero(eps_d=0.5)).theta_deg, "include the lift eps_L as well"),
+            (optimum(pl.QuadraticAero(eps_d=0.5)).theta_deg, "include the lift eps_L as well"),
             (45.0, "right in vacuum but not with drag and lift")],
         fallback="not yet: pl.optimum_angle of pl.QuadraticAero with both coefficients"),
     "04.4": Check(

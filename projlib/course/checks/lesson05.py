@@ -6,16 +6,16 @@ import numpy as np
 import projlib as pl
 
 from .core import (
-    _NOT_DONE,
+    NOT_DONE,
     Check,
-    _close,
-    _generic_hint,
-    _opt,
+    close,
+    generic_hint,
+    optimum,
 )
 
 
 def _lowest_order(alpha, r, tol_deg):
-    numerical = _opt(pl.LinearAero(alpha=alpha, beta=r * alpha)).theta_deg
+    numerical = optimum(pl.LinearAero(alpha=alpha, beta=r * alpha)).theta_deg
     for n in range(1, 9):
         if abs(math.degrees(pl.perturbation.optimum_angle(alpha, r, order=n)) - numerical) < tol_deg:
             return n
@@ -50,16 +50,16 @@ def _sympy_check(reference, mistakes):
         try:
             value = _sympy_at(sp.sympify(answer), _UVR)
         except NotImplementedError:
-            return False, _NOT_DONE
+            return False, NOT_DONE
         except (TypeError, ValueError) as exc:
             return False, str(exc)
         expected = _sympy_at(reference(), _UVR)
-        if _close(value, expected, 1e-12, 1e-12):
+        if close(value, expected, 1e-12, 1e-12):
             return True, None
         for wrong, hint in mistakes():
-            if _close(value, _sympy_at(wrong, _UVR), 1e-12, 1e-12):
+            if close(value, _sympy_at(wrong, _UVR), 1e-12, 1e-12):
                 return False, hint
-        return False, (_generic_hint(value, expected, None, 1e-12, 1e-12)
+        return False, (generic_hint(value, expected, None, 1e-12, 1e-12)
                        or "not yet: solve y(T0 + alpha T1) = 0 to first order in alpha for T1")
     return judge
 

@@ -6,8 +6,8 @@ import projlib as pl
 from ...paper import runup
 from .core import (
     Check,
-    _curve_judge,
-    _opt,
+    curve_judge,
+    optimum,
 )
 
 
@@ -54,9 +54,9 @@ CHECKS = {
         mistakes=lambda: [
             (runup.optimum(0.6, -0.3).psi_deg,
              "that is psi_opt (relative to the platform); theta is the angle over the ground"),
-            (_opt(pl.Vacuum(), zeta=-0.3).theta_deg, "right without a run-up: include gamma = 0.6")],
+            (optimum(pl.Vacuum(), zeta=-0.3).theta_deg, "right without a run-up: include gamma = 0.6")],
         fallback="not yet: runup.optimum(gamma, zeta)"),
     "06.4": Check(
         "figure: theta_opt and psi_opt (degrees) against gamma, zeta = 0", "figure", None,
-        judge=_curve_judge(_runup_curves, x_unit_deg=False, what="curve")),
+        judge=curve_judge(_runup_curves, x_unit_deg=False, what="curve")),
 }

@@ -8,8 +8,8 @@ import projlib as pl
 from ... import sports
 from .core import (
     Check,
-    _close,
-    _lines_of,
+    close,
+    lines_of,
 )
 
 # ------------------------------------------------------------- 07 real sports (SI)
@@ -48,7 +48,7 @@ def _lob_range_m(model=pl.QuadraticAero, zeta=True, unit="length"):
 
 def _fly_ball_judge(fig):
     """07.4: the fly ball's SI trajectory, y against x in metres, on equal axes."""
-    lines, hint = _lines_of(fig)
+    lines, hint = lines_of(fig)
     if hint:
         return False, hint
     axes = fig.get_axes() if hasattr(fig, "get_axes") else [fig]
@@ -59,7 +59,7 @@ def _fly_ball_judge(fig):
         for x, y in data:
             if (x.size and np.all(np.isfinite(x)) and np.nanmax(x) >= 0.95 * f.range
                     and np.nanmax(x) <= f.range * 1.001 + 1e-9
-                    and _close(y, np.interp(x, f.x, f.y) + offset, 0.05, 0.0)):
+                    and close(y, np.interp(x, f.x, f.y) + offset, 0.05, 0.0)):
                 return True
         return False
 
