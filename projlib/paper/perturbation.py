@@ -467,85 +467,101 @@ def _to_fractions(value, level_landing):
     return result
 
 
-@functools.cache
-def _scaled_optimum_coefficients(order, level_landing):
-    """q**k theta_k (k = 1..order) as polynomials in r over QQ(p) (QQ at zeta = 0)."""
-    _, ranges = _trajectory_coefficients_zz(order, level_landing)
-    K = _coefficient_ring(level_landing)
-    top = order + 1                                  # highest power of eps needed
-    cos_eps = [K.constant(Fraction((-1) ** (k // 2), math.factorial(k)) if k % 2 == 0 else 0)
-               for k in range(top + 1)]
-    sin_eps = [K.constant(Fraction((-1) ** (k // 2), math.factorial(k)) if k % 2 else 0)
-               for k in range(top + 1)]
-    bases = {"u": [K.mul(K.p, c) - s for c, s in zip(cos_eps, sin_eps)],
-             "v": [c + K.mul(K.p, s) for c, s in zip(cos_eps, sin_eps)]}
-    v_squared = _series_mul(bases["v"], bases["v"], top, K)
-    one_plus_x = [K.constant(1)] + [K.mul(term, K.p_power(-4)) for term in v_squared[1:]]
-    cache = {}
-    zero = K.constant(0)
+class _EpsSeries:
+    """Series in eps = theta - theta0 (truncated after eps**top) of the factors that
+    L_n(theta0 + eps) is built from: q**(a+b) u**a v**b, with q u = p cos(eps) - sin(eps)
+    and q v = cos(eps) + p sin(eps), and (q D / p**2)**n = (1 + X)**(n/2)."""
 
-    def power(name, n):
+    def __init__(self, K, top):
+        self.K, self.top = K, top
+        cos_eps = [K.constant(Fraction((-1) ** (k // 2), math.factorial(k)) if k % 2 == 0 else 0)
+                   for k in range(top + 1)]
+        sin_eps = [K.constant(Fraction((-1) ** (k // 2), math.factorial(k)) if k % 2 else 0)
+                   for k in range(top + 1)]
+        self.bases = {"u": [K.mul(K.p, c) - s for c, s in zip(cos_eps, sin_eps)],
+                      "v": [c + K.mul(K.p, s) for c, s in zip(cos_eps, sin_eps)]}
+        v_squared = _series_mul(self.bases["v"], self.bases["v"], top, K)
+        self.one_plus_x = [K.constant(1)] + [K.mul(term, K.p_power(-4))
+                                             for term in v_squared[1:]]
+        self.cache = {}
+
+    def power(self, name, n):
+        """The series of u**n or v**n (name "u", "v"), or of (1 + X)**(n/2) (name "x")."""
+        K, top, cache = self.K, self.top, self.cache
         if (name, n) not in cache:
             if name == "x":                           # (q D / p**2)**n = (1 + X)**(n/2)
-                cache[(name, n)] = _series_power(one_plus_x, Fraction(n, 2), top, K)
+                cache[(name, n)] = _series_power(self.one_plus_x, Fraction(n, 2), top, K)
             else:
                 cache[(name, n)] = [K.constant(1)] if n == 0 else _series_mul(
-                    power(name, n - 1), bases[name], top, K)
+                    self.power(name, n - 1), self.bases[name], top, K)
         return cache[(name, n)]
 
-    def uv_series(a, b):
+    def uv(self, a, b):
         """The series of q**(a+b) u**a v**b, from d/d(eps) (u, v) = (-v, u).
 
         Its eps**j coefficient is E_j(a, b)/j!, E_0(a, b) = p**a (the value at
         theta0) and E_j(a, b) = -a E_(j-1)(a-1, b+1) + b E_(j-1)(a+1, b-1).
         """
         degree = a + b
-        if ("uv", degree) not in cache:
-            values = [K.p_power(i) for i in range(degree + 1)]        # E_0, indexed by a
-            table = [values]
-            for _ in range(top):
-                previous = table[-1]
-                table.append([(previous[i - 1] * -i if i else zero)
-                              + (previous[i + 1] * (degree - i) if i < degree else zero)
-                              for i in range(degree + 1)])
-            cache[("uv", degree)] = [[table[j][i] * Fraction(1, math.factorial(j))
-                                      for j in range(top + 1)] for i in range(degree + 1)]
-        return cache[("uv", degree)][a]
+        if ("uv", degree) not in self.cache:
+            self.cache[("uv", degree)] = self._uv_table(degree)
+        return self.cache[("uv", degree)][a]
 
-    # l[n][j]: coefficient of eps**j in q**(n+2) L_n(theta0 + eps)
-    l_coeffs = []
-    for n, poly in enumerate(ranges):
-        max_eps = top - n
-        grouped = {}
-        for (_, a, b, c, e, j), coeff in poly.num.items():
-            if a + b + c - e != n + 2:
-                raise ArithmeticError(f"L_{n} is not homogeneous: derivation error")
-            if level_landing and (c or e):
-                raise ArithmeticError("D appears at zeta = 0: derivation error")
-            # D**c D_inv**e = p**(2(c-e)) (1+X)**((c-e)/2)
-            half = c - e
-            monomial = (j,) if level_landing else (
-                (j, 2 * half, 0) if half >= 0 else (j, 0, -2 * half))
-            terms = grouped.setdefault((a, b, half), {})
-            terms[monomial] = terms.get(monomial, 0) + coeff
-        by_half = {}                                  # sum over a, b of weight u**a v**b
-        for (a, b, half), terms in grouped.items():
-            weight = _Over(K.ring.from_dict(terms), poly.den)
-            partial = by_half.setdefault(half, [K.constant(0)] * (max_eps + 1))
-            for k, value in enumerate(uv_series(a, b)[:max_eps + 1]):
-                if value:
-                    partial[k] += K.mul(weight, value)
-        total = [K.constant(0)] * (max_eps + 1)
-        for half, partial in by_half.items():
-            if half:
-                partial = _series_mul(partial, power("x", half), max_eps, K)
-            for k, value in enumerate(partial):
-                total[k] += value
-        l_coeffs.append(total)
-    if l_coeffs[0][1]:
-        raise ArithmeticError("theta0 is not stationary for L0: derivation error")
-    # g[n][m]: coefficient of delta**m in d(q**(n+2) L_n)/d(eps) at eps = delta
-    g = [[l_coeffs[n][m + 1] * (m + 1) for m in range(top - n)] for n in range(order + 1)]
+    def _uv_table(self, degree):
+        K, zero = self.K, self.K.constant(0)
+        values = [K.p_power(i) for i in range(degree + 1)]        # E_0, indexed by a
+        table = [values]
+        for _ in range(self.top):
+            previous = table[-1]
+            table.append([(previous[i - 1] * -i if i else zero)
+                          + (previous[i + 1] * (degree - i) if i < degree else zero)
+                          for i in range(degree + 1)])
+        return [[table[j][i] * Fraction(1, math.factorial(j)) for j in range(self.top + 1)]
+                for i in range(degree + 1)]
+
+
+def _grouped_by_uv_and_d(poly, n, level_landing):
+    """The terms of q**(n+2) L_n grouped by (a, b, c - e) of u**a v**b D**c D_inv**e:
+    {(a, b, half): {monomial in r (and p, p_inv): coefficient}}."""
+    grouped = {}
+    for (_, a, b, c, e, j), coeff in poly.num.items():
+        if a + b + c - e != n + 2:
+            raise ArithmeticError(f"L_{n} is not homogeneous: derivation error")
+        if level_landing and (c or e):
+            raise ArithmeticError("D appears at zeta = 0: derivation error")
+        # D**c D_inv**e = p**(2(c-e)) (1+X)**((c-e)/2)
+        half = c - e
+        monomial = (j,) if level_landing else (
+            (j, 2 * half, 0) if half >= 0 else (j, 0, -2 * half))
+        terms = grouped.setdefault((a, b, half), {})
+        terms[monomial] = terms.get(monomial, 0) + coeff
+    return grouped
+
+
+def _range_term_series(poly, n, series, level_landing):
+    """l[n][j]: the coefficient of eps**j in q**(n+2) L_n(theta0 + eps), j = 0..top - n."""
+    K = series.K
+    max_eps = series.top - n
+    by_half = {}                                  # sum over a, b of weight u**a v**b
+    for (a, b, half), terms in _grouped_by_uv_and_d(poly, n, level_landing).items():
+        weight = _Over(K.ring.from_dict(terms), poly.den)
+        partial = by_half.setdefault(half, [K.constant(0)] * (max_eps + 1))
+        for k, value in enumerate(series.uv(a, b)[:max_eps + 1]):
+            if value:
+                partial[k] += K.mul(weight, value)
+    total = [K.constant(0)] * (max_eps + 1)
+    for half, partial in by_half.items():
+        if half:
+            partial = _series_mul(partial, series.power("x", half), max_eps, K)
+        for k, value in enumerate(partial):
+            total[k] += value
+    return total
+
+
+def _solve_order_by_order(g, order, K):
+    """theta_1..theta_order (index 0 unused, zero) from sum_n (alpha/q)**n sum_m g[n][m]
+    delta**m = 0 with delta = sum_k theta_k (alpha/q)**k, one order of alpha at a time."""
+    zero = K.constant(0)
     divide_by_curvature = _divider(g[0][1], K)
     thetas = [zero] * (order + 1)
     powers = [[zero] * (order + 1) for _ in range(order + 1)]   # [delta**m]_k
@@ -560,6 +576,24 @@ def _scaled_optimum_coefficients(order, level_landing):
                     if (n, m) != (0, 1) and (m > 0 or n == k)), zero)
         thetas[k] = -divide_by_curvature(rest)
         powers[1][k] = thetas[k]
+    return thetas
+
+
+@functools.cache
+def _scaled_optimum_coefficients(order, level_landing):
+    """q**k theta_k (k = 1..order) as polynomials in r over QQ(p) (QQ at zeta = 0)."""
+    _, ranges = _trajectory_coefficients_zz(order, level_landing)
+    K = _coefficient_ring(level_landing)
+    top = order + 1                                  # highest power of eps needed
+    series = _EpsSeries(K, top)
+    # l_coeffs[n][j]: coefficient of eps**j in q**(n+2) L_n(theta0 + eps)
+    l_coeffs = [_range_term_series(poly, n, series, level_landing)
+                for n, poly in enumerate(ranges)]
+    if l_coeffs[0][1]:
+        raise ArithmeticError("theta0 is not stationary for L0: derivation error")
+    # g[n][m]: coefficient of delta**m in d(q**(n+2) L_n)/d(eps) at eps = delta
+    g = [[l_coeffs[n][m + 1] * (m + 1) for m in range(top - n)] for n in range(order + 1)]
+    thetas = _solve_order_by_order(g, order, K)
     return tuple(_to_fractions(theta, level_landing) for theta in thetas[1:])
 
 
