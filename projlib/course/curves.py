@@ -22,7 +22,7 @@ __all__ = ["range_curve", "range_curve_deg", "angle_losses", "numerical_optima",
            "optimum_or_message", "flights", "cache_clear"]
 
 
-def _readonly(*arrays):
+def readonly(*arrays):
     out = []
     for a in arrays:
         a = np.array(a, dtype=float)
@@ -68,7 +68,7 @@ def range_curve_deg(model, zeta=0.0, n=181):
     """(angles in degrees from 0 to 90, ranges) on ``n`` equally spaced angles; cached per
     (model, zeta, n).  Read-only arrays."""
     th = np.linspace(0.0, math.pi / 2, n)
-    return _readonly(np.degrees(th), range_curve(model, th, zeta))
+    return readonly(np.degrees(th), range_curve(model, th, zeta))
 
 
 def angle_losses(model, zeta=0.0, offsets_deg=(-5.0, -2.0, 2.0, 5.0), opt=None):

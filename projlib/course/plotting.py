@@ -44,13 +44,13 @@ from ..models import LinearAero, QuadraticAero
 from ..optimum import optimum_angle
 from ..paper import formulas, runup
 from .curves import (  # noqa: F401  (re-exported: the lessons use them)
-    _readonly,
     angle_losses,
     flights,
     numerical_optima,
     optimum_or_message,
     range_curve,
     range_curve_deg,
+    readonly,
 )
 
 __all__ = [
@@ -366,7 +366,7 @@ def _figure1_data(n, step, eps_max):
     pts = _grid(step, eps_max)
     lx, ly, lfail = numerical_optima(lambda a: LinearAero(alpha=a), pts)
     qx, qy, qfail = numerical_optima(lambda a: QuadraticAero(eps_d=a), pts)
-    return (*_readonly(e, eq13, cohen, lx, ly, qx, qy), tuple(lfail), tuple(qfail))
+    return (*readonly(e, eq13, cohen, lx, ly, qx, qy), tuple(lfail), tuple(qfail))
 
 
 def figure1(n=201, step=0.05, eps_max=1.0):
@@ -446,7 +446,7 @@ def _figure2_data(n, step, eps_max):
     lx, ly, _ = numerical_optima(lambda x: LinearAero(beta=x), pts)
     lin_dev = max((abs(y - math.degrees(formulas.lift_only_optimum_angle(x)))
                    for x, y in zip(lx, ly)), default=math.nan)
-    return (*_readonly(b, eq16, eq13, qx, qy), tuple(qfail), float(lin_dev))
+    return (*readonly(b, eq16, eq13, qx, qy), tuple(qfail), float(lin_dev))
 
 
 def figure2(n=201, step=0.05, eps_max=1.0):
@@ -494,7 +494,7 @@ def figure2(n=201, step=0.05, eps_max=1.0):
     note = (f"Quadratic law vs Eq. 16: largest difference {qmax:.2f}{DEG} (close, not exact). "
             f"Numerical optima of Eq. 9 (not drawn) match Eq. 16 within {lin_dev:.0e}{DEG}.")
     notes = [note] + _failure_notes("quadratic law", r"$\varepsilon_L$", qfail)
-    ax.text(0.98, 0.985, "\n".join(_wrap(note, 62)), transform=ax.transAxes,
+    ax.text(0.98, 0.985, "\n".join(wrap(note, 62)), transform=ax.transAxes,
             fontsize=NOTE_SIZE, color="0.3", ha="right", va="top", gid="note")
     _draw_notes(ax, notes[1:], y0=0.3)
     alt = (f"Line chart of the optimum projection angle in degrees against the lift-to-weight "
@@ -506,7 +506,7 @@ def figure2(n=201, step=0.05, eps_max=1.0):
     return _finish(fig, title, alt, notes)
 
 
-def _wrap(text, width):
+def wrap(text, width):
     """Split text into lines of at most ``width`` characters (at spaces)."""
     words, lines, cur = str(text).split(), [], ""
     for w in words:
@@ -526,14 +526,14 @@ FIG3_MARKERS = {0.0: "o", 1.0: "D"}   # the caption: circles and diamonds, Eq. 9
 @lru_cache(maxsize=4)
 def _figure3_data(r_values, n, step, alpha_max, numerical_r):
     a = np.linspace(0.0, alpha_max, n)
-    curves = tuple(_readonly(_deg([formulas.perturbation_optimum_angle(x, r) for x in a]))[0]
+    curves = tuple(readonly(_deg([formulas.perturbation_optimum_angle(x, r) for x in a]))[0]
                    for r in r_values)
     pts = _grid(step, alpha_max)
     numeric = {}
     for r in numerical_r:
         x, y, fail = numerical_optima(lambda al, r=r: LinearAero(alpha=al, beta=r * al), pts)
-        numeric[r] = (*_readonly(x, y), tuple(fail))
-    return _readonly(a)[0], curves, numeric
+        numeric[r] = (*readonly(x, y), tuple(fail))
+    return readonly(a)[0], curves, numeric
 
 
 def figure3(r_values=(0.0, 0.5, 1.0, 1.5, 2.0), n=201, step=0.05, alpha_max=1.0):
@@ -580,7 +580,7 @@ def figure3(r_values=(0.0, 0.5, 1.0, 1.5, 2.0), n=201, step=0.05, alpha_max=1.0)
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8.5, loc="lower left", ncol=1)
     ax.grid(alpha=0.3)
-    ax.text(0.98, 0.985, "\n".join(line for text in notes for line in _wrap(text, 58)),
+    ax.text(0.98, 0.985, "\n".join(line for text in notes for line in wrap(text, 58)),
             transform=ax.transAxes, fontsize=NOTE_SIZE, color="0.3", ha="right", va="top",
             gid="note")
     ends = ", ".join(f"r = {r:g}: {y[-1]:.1f}" for r, y in zip(r_values, curves))
@@ -745,8 +745,8 @@ def _figure5_data(zetas, gamma_min, gamma_max, n):
     out = {}
     for z in zetas:
         opts = [runup.optimum(float(x), z) for x in g]
-        out[z] = tuple(_readonly([o.psi_deg for o in opts], [o.theta_deg for o in opts]))
-    return _readonly(g)[0], out
+        out[z] = tuple(readonly([o.psi_deg for o in opts], [o.theta_deg for o in opts]))
+    return readonly(g)[0], out
 
 
 def figure5(zetas=(0.25, 0.0, -0.5, -1.0), gamma_min=0.01, gamma_max=100.0, n=241):

@@ -24,7 +24,7 @@ from ..models import QuadraticAero
 from ..optimum import optimum_angle
 from . import curves
 from .plotting import LEGEND_SIZE, OKABE_ITO, CourseFigure
-from .widgets import _VISUALLY_HIDDEN, SavedView, _html, render_png
+from .widgets import VISUALLY_HIDDEN, SavedView, html, render_png
 
 __all__ = [
     "SPORTS_CONTROLS",
@@ -89,8 +89,8 @@ def preset_map(ax=None, air=None):
     ax.set_ylabel("θ_opt (degrees), level landing, no run-up")
     ax.set_title("Every preset on one dimensionless map (quadratic law, Eq. 4)", fontsize=10)
     ax.legend(loc="lower left", fontsize=LEGEND_SIZE)
-    fig._projlib_alt = ("Optimum angle against drag-to-weight ratio on a log axis for every "
-                        "sports preset, coloured by lift-to-weight ratio, with the no-lift curve.")
+    fig.set_label("Optimum angle against drag-to-weight ratio on a log axis for every "
+                  "sports preset, coloured by lift-to-weight ratio, with the no-lift curve.")
     return fig, pts
 
 
@@ -164,7 +164,7 @@ def _curve_cached(p, speed, air, spin, release_height, gamma, w, model):
         d = sports.dimensionless(p, speed, **d_kw)
         angles, ranges = curves.range_curve_deg(sports.make_model(model, d), d.zeta,
                                                 CURVE_POINTS)
-        return curves._readonly(angles, ranges * d.length_unit)
+        return curves.readonly(angles, ranges * d.length_unit)
     from ..paper import runup
     top = math.degrees(runup.max_launch_angle(gamma)) - 1e-6
     angles = np.linspace(2.0, top, RUNUP_CURVE_POINTS)
@@ -175,7 +175,7 @@ def _curve_cached(p, speed, air, spin, release_height, gamma, w, model):
             out.append(sports.flight(p, v, float(a), model=model, n=2, **d_kw).range)
         except (NoLandingError, ProjlibError):
             out.append(np.nan)
-    return curves._readonly(angles, out)
+    return curves.readonly(angles, out)
 
 
 def update_sports(fig=None, *, sport="baseball (batted)", speed=None, altitude=0.0,
@@ -247,7 +247,7 @@ def update_sports(fig=None, *, sport="baseball (batted)", speed=None, altitude=0
         result["message"] = str(exc)
         title = f"{sport}: no optimum for these values"
     fig.suptitle(title, fontsize=10)
-    fig._projlib_alt = title
+    fig.set_label(title)            # the alt text (plotting.alt_text reads it)
     return result
 
 
@@ -315,8 +315,8 @@ class SportsExplorer(SavedView, widgets.VBox):
         line = _summary(self.result)
         self.alt = f"Flights of the {self.sport.value} in metres: {line}"
         self.text.value = (f"<div style='font-size:0.95em; line-height:1.5'>"
-                           f"<span style='{_VISUALLY_HIDDEN}'>Picture: {_html(self.alt)}. </span>"
-                           f"{_html(line)}</div>")
+                           f"<span style='{VISUALLY_HIDDEN}'>Picture: {html(self.alt)}. </span>"
+                           f"{html(line)}</div>")
         return self.result
 
     def _on_sport(self, change):

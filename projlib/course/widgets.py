@@ -54,9 +54,9 @@ from .plotting import (
     T_OPT,
     THETA_OPT_LABEL,
     CourseFigure,
-    _wrap,
     draw_trajectories,
     draw_velocity_triangle,
+    wrap,
 )
 
 __all__ = [
@@ -145,7 +145,7 @@ def _two_axes(fig, name, ratios=(1.2, 1.0)):
 
 def _message(ax, text):
     """Write an explanation on an axes where a picture cannot be drawn."""
-    ax.text(0.5, 0.5, "\n".join(_wrap(text, 48)), transform=ax.transAxes, ha="center",
+    ax.text(0.5, 0.5, "\n".join(wrap(text, 48)), transform=ax.transAxes, ha="center",
             va="center", fontsize=9, color=OKABE_ITO["vermillion"],
             bbox={"boxstyle": "round", "fc": "white", "ec": OKABE_ITO["vermillion"]},
             gid="message", zorder=10)
@@ -395,7 +395,7 @@ def update_lift(fig=None, *, beta=0.5):
         label = f"{T_OPT} → 0 (drawn at {LIFT_LIMIT_DEG:g}{DEG}), L → {L_opt:.3f}"
         note = ("at θ = 0 exactly, β = 1 balances gravity and the flight stays level for "
                 "ever: the maximum L = π is the limit θ → 0")
-        ax_t.text(0.03, 0.62, "\n".join(_wrap(note, 56)), transform=ax_t.transAxes,
+        ax_t.text(0.03, 0.62, "\n".join(wrap(note, 56)), transform=ax_t.transAxes,
                   fontsize=NOTE_SIZE, color="0.3", va="top", gid="note")
     ax_t.plot(best.x, best.y, "--", lw=2.4, color="k", label=label, gid="optimum_flight",
               zorder=4)
@@ -722,9 +722,9 @@ class SavedView:
         data["text/plain"] = repr(self)
         png = base64.b64encode(self.image.value).decode("ascii")
         data["text/html"] = (
-            f"<div><p style='margin:0.3em 0'><b>▶ {_html(NOT_RUN)}</b> "
+            f"<div><p style='margin:0.3em 0'><b>▶ {html(NOT_RUN)}</b> "
             f"(the picture below was saved with the notebook)</p>"
-            f"<img src='data:image/png;base64,{png}' alt='{_html(self.alt)}' "
+            f"<img src='data:image/png;base64,{png}' alt='{html(self.alt)}' "
             f"style='max-width:100%; opacity:0.85'></div>")
         return data
 
@@ -801,8 +801,8 @@ class Explorer(SavedView, widgets.VBox):
         except (KeyError, TypeError, ValueError):
             line = self.result.get("message", "")
         self.text.value = (f"<div style='font-size:0.95em; line-height:1.5'>"
-                           f"<span style='{_VISUALLY_HIDDEN}'>Picture: {_html(self.alt)}. </span>"
-                           f"{_html(line)}</div>")
+                           f"<span style='{VISUALLY_HIDDEN}'>Picture: {html(self.alt)}. </span>"
+                           f"{html(line)}</div>")
         return self.result
 
     def _on_change(self, change):
@@ -813,13 +813,17 @@ class Explorer(SavedView, widgets.VBox):
 NOT_RUN = "Run the notebook (Run ▸ Run All Cells) to use this explorer"
 
 #: CSS that hides text from sight but not from screen readers.
-_VISUALLY_HIDDEN = ("position:absolute; width:1px; height:1px; overflow:hidden; "
+VISUALLY_HIDDEN = ("position:absolute; width:1px; height:1px; overflow:hidden; "
                     "clip:rect(0 0 0 0); white-space:nowrap")
 
 
-def _html(text):
+def html(text):
+    """``text`` escaped for HTML (element content and quoted attribute values)."""
     return (text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
             .replace("'", "&#39;").replace('"', "&quot;"))
+
+
+_html = html        # the old name: tests/test_widgets.py still calls W._html (remove with it)
 
 
 def vacuum_explorer():

@@ -61,7 +61,7 @@ def _check_coefficient(name, value):
     return check_real(name, value, 0.0, MAX_COEFFICIENT)
 
 
-def _check_angles(name, value):
+def check_angles(name, value):
     """A scalar angle (-> float) or an array of angles in [0, pi/2] (-> float array)."""
     if isinstance(value, (np.ndarray, list, tuple)):
         arr = np.asarray(value)
@@ -79,6 +79,9 @@ def _check_angles(name, value):
                 f" ({int(bad.sum())} of {arr.size} values outside)")
         return arr + 0.0                                 # -0.0 -> +0.0 (atan2 branch)
     return check_angle(name, value) + 0.0
+
+
+_check_angles = check_angles   # the old name: models/linear.py still calls it (remove with it)
 
 
 def _output(values, scalar):
@@ -182,7 +185,7 @@ def vacuum_flight_time(theta, zeta=0.0):
     2.0
     """
     scalar = np.ndim(theta) == 0
-    theta = _check_angles("theta", theta)
+    theta = check_angles("theta", theta)
     zeta = _check_zeta(zeta)
     sin_theta, descent = _vacuum_descent(theta, zeta)
     return _output(sin_theta + descent, scalar)
@@ -219,7 +222,7 @@ def vacuum_range(theta, zeta=0.0):
     1.0
     """
     scalar = np.ndim(theta) == 0
-    theta = _check_angles("theta", theta)
+    theta = check_angles("theta", theta)
     zeta = _check_zeta(zeta)
     sin_theta, descent = _vacuum_descent(theta, zeta)
     return _output(np.cos(theta) * (sin_theta + descent), scalar)
@@ -316,7 +319,7 @@ def lift_only_flight_time(beta, theta):
     """
     scalar = np.ndim(theta) == 0
     beta = _check_coefficient("beta", beta)
-    theta = _check_angles("theta", theta)
+    theta = check_angles("theta", theta)
     return _output(_lift_only(beta, theta)[0], scalar)
 
 
@@ -353,7 +356,7 @@ def lift_only_range(beta, theta):
     """
     scalar = np.ndim(theta) == 0
     beta = _check_coefficient("beta", beta)
-    theta = _check_angles("theta", theta)
+    theta = check_angles("theta", theta)
     return _output(_lift_only(beta, theta)[1], scalar)
 
 
@@ -462,13 +465,13 @@ def perturbation_optimum_angle(alpha, r=0.0, *, beta=None):
     >>> round(math.degrees(perturbation_optimum_angle(0.1, 1.0)), 4)
     41.7113
     """
-    alpha, beta = _alpha_beta(alpha, r, beta)
+    alpha, beta = alpha_beta(alpha, r, beta)
     sqrt2 = math.sqrt(2.0)
     return (math.pi / 4 - sqrt2 / 6 * alpha - sqrt2 / 4 * beta
             + alpha * alpha / 9 + alpha * beta / 6 - beta * beta / 8)
 
 
-def _alpha_beta(alpha, r, beta):
+def alpha_beta(alpha, r, beta):
     """Validate (alpha, r) or (alpha, beta) and return (alpha, beta)."""
     alpha = _check_coefficient("alpha", alpha)
     r = check_real("r", r, 0.0, math.inf)

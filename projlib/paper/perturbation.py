@@ -59,7 +59,7 @@ from sympy.polys.rings import ring
 from ..core.limits import ZETA_MIN
 from ..core.validate import check_angle, check_int, check_real, is_real
 from ..errors import NoLandingError, ParameterError
-from .formulas import _alpha_beta
+from .formulas import alpha_beta
 
 __all__ = ["MAX_ORDER", "MAX_KAPPA_T", "SYMBOLS", "Symbols", "Series", "LinearizedSolution",
            "exact_solution", "series", "optimum_angle", "flight_time", "flight_range"]
@@ -968,7 +968,7 @@ def optimum_angle(alpha, r=0.0, order=2, zeta=0.0, *, beta=None):
     ...     math.pi/4 - 0.1*(2**0.5/6 + 2**0.5/4) + 0.01*(1/9 + 1/6 - 1/8), 12)
     True
     """
-    alpha, beta = _alpha_beta(alpha, r, beta)
+    alpha, beta = alpha_beta(alpha, r, beta)
     order, zeta = _check_order_zeta(order, zeta)
     p2, q = 1.0 - 2.0 * zeta, math.sqrt(2.0 - 2.0 * zeta)
     _check_kappa_t(alpha, beta, q, p2 / q, order, zeta)   # T0 = q, D = p**2/q at Eq. 10
@@ -976,7 +976,7 @@ def optimum_angle(alpha, r=0.0, order=2, zeta=0.0, *, beta=None):
 
 
 def _trajectory_value(quantity, alpha, r, theta, order, zeta, beta):
-    alpha, beta = _alpha_beta(alpha, r, beta)
+    alpha, beta = alpha_beta(alpha, r, beta)
     theta = check_angle("theta", theta)
     order, zeta = _check_order_zeta(order, zeta)
     apex = math.sin(theta) ** 2 / 2.0
