@@ -80,7 +80,7 @@ test-baseline: install
 # module takes another module's private (underscore) names (tests/test_architecture.py)
 lint: $(STAMP)
 	$(BIN)/ruff check projlib tests benchmarks
-	$(BIN)/lint-imports
+	$(BIN)/lint-imports --no-cache
 	$(BIN)/python -m pytest -q tests/test_architecture.py
 
 notebooks: $(STAMP)
