@@ -77,11 +77,17 @@ test-baseline: install
 	NPY_DISABLE_CPU_FEATURES="$(NPY_DISPATCHED)" $(BIN)/python -m pytest --nbval --nbval-current-env notebooks exercises/source
 
 # ruff (with mccabe's complexity limit), the import-boundary contracts, and the check that no
-# module takes another module's private (underscore) names (tests/test_architecture.py)
+# module takes another module's private (underscore) names (tests/test_architecture.py):
+# all three run, and lint fails if any of them does.
 lint: $(STAMP)
-	$(BIN)/ruff check projlib tests benchmarks
-	$(BIN)/lint-imports --no-cache
-	$(BIN)/python -m pytest -q tests/test_architecture.py
+	@status=0; \
+	echo "$(BIN)/ruff check projlib tests benchmarks"; \
+	$(BIN)/ruff check projlib tests benchmarks || status=1; \
+	echo "$(BIN)/lint-imports --no-cache"; \
+	$(BIN)/lint-imports --no-cache || status=1; \
+	echo "$(BIN)/python -m pytest -q tests/test_architecture.py"; \
+	$(BIN)/python -m pytest -q tests/test_architecture.py || status=1; \
+	exit $$status
 
 notebooks: $(STAMP)
 	@if ls notebooks/*.ipynb >/dev/null 2>&1; then \
