@@ -3,12 +3,17 @@
 Both commands run nbgrader itself in a scratch course directory, so an instructor
 needs no nbgrader course of their own:
 
-* ``release``: ``nbgrader generate_assignment`` on ``exercises/source/NN_topic.ipynb``
-  writes ``exercises/student/NN_topic.ipynb`` (solutions replaced by
+* ``release``: ``nbgrader generate_assignment`` on ``EXERCISES/source/NN_topic.ipynb``
+  writes ``EXERCISES/student/NN_topic.ipynb`` (solutions replaced by
   ``raise NotImplementedError()``, hidden tests removed, outputs cleared).
 * ``grade``: ``nbgrader autograde`` (with a time limit per cell) on the submitted
   notebooks, then one CSV row per student and exercise from nbgrader's gradebook,
   with the reason where points were lost.
+
+EXERCISES is the course's ``exercises/`` folder (``source/`` and ``student/``), which is
+not part of the installed package: ``--exercises DIR`` names it; without it,
+:func:`find_exercises` takes ``./exercises`` or the checkout an editable install imports
+projlib from, and otherwise asks for ``--exercises``.
 
 nbgrader is imported only here, and only when a command runs.
 """
@@ -25,15 +30,52 @@ from pathlib import Path
 
 from ..errors import ParameterError, ProjlibError
 
-ROOT = Path(__file__).resolve().parents[2]      # the repository: projlib/course/ is two levels down
-SOURCE = ROOT / "exercises" / "source"
-STUDENT = ROOT / "exercises" / "student"
 COURSE = "projlib"
 CSV_FIELDS = ("student", "assignment", "exercise", "points", "max_points", "reason")
 
 
 class NbgraderError(ProjlibError, RuntimeError):
     """nbgrader is missing or one of its commands failed."""
+
+
+# ------------------------------------------------------------------------ exercises/
+def _checkout_exercises():
+    """``exercises/`` of the repository checkout this projlib is imported from, or None.
+
+    An editable install (``pip install -e .``) imports the checkout's own files, so the
+    package's grandparent folder is the repository; an ordinary install into site-packages
+    has no ``pyproject.toml`` and no ``exercises/`` next to the package.
+    """
+    repo = Path(__file__).resolve().parents[2]      # projlib/course/instructor.py
+    exercises = repo / "exercises"
+    if (repo / "pyproject.toml").is_file() and (exercises / "source").is_dir():
+        return exercises
+    return None
+
+
+def find_exercises(path=None):
+    """The exercises folder (with ``source/`` and ``student/``).
+
+    ``path`` if given; else ``exercises/`` in the current directory; else the ``exercises/``
+    of the repository an editable install runs from.  Raises ParameterError, naming
+    ``--exercises``, when there is none (an installed package does not ship the exercises).
+    """
+    if path is not None:
+        path = Path(path)
+        if not (path / "source").is_dir():
+            raise ParameterError(f"--exercises must be a folder with source/NN_topic.ipynb "
+                                 f"notebooks, got {path} (no source/ in it)")
+        return path
+    here = Path.cwd() / "exercises"
+    if here.is_dir():
+        return here
+    found = _checkout_exercises()
+    if found is None:
+        raise ParameterError(
+            "no exercises folder found: pass --exercises DIR (the course's exercises/ folder, "
+            "with source/ and student/); there is no exercises/ in the current directory and "
+            "projlib is not an editable install of the repository")
+    return found
 
 
 # --------------------------------------------------------------------------- course
@@ -109,7 +151,10 @@ def _add_source(course, source_nb):
     return course / "release" / name / source_nb.name
 
 
-def source_notebooks(source_dir=SOURCE):
+def source_notebooks(source_dir=None):
+    """The source notebooks NN_topic.ipynb (default: those of :func:`find_exercises`)."""
+    if source_dir is None:
+        source_dir = find_exercises() / "source"
     notebooks = sorted(Path(source_dir).glob("[0-9][0-9]_*.ipynb"))
     if not notebooks:
         raise ParameterError(f"source_dir must contain NN_topic.ipynb notebooks, got {source_dir}")
@@ -117,12 +162,17 @@ def source_notebooks(source_dir=SOURCE):
 
 
 # -------------------------------------------------------------------------- release
-def release(source_dir=SOURCE, student_dir=STUDENT, names=None):
+def release(source_dir=None, student_dir=None, names=None):
     """Write the student version of every source notebook (or of ``names``) with nbgrader.
 
-    Returns the list of written paths.  Deterministic: the same sources give the
-    same bytes.
+    ``source_dir`` defaults to ``source/`` of :func:`find_exercises`, ``student_dir`` to the
+    folder ``student/`` next to ``source_dir``.  Returns the list of written paths.
+    Deterministic: the same sources give the same bytes.
     """
+    if source_dir is None:
+        source_dir = find_exercises() / "source"
+    if student_dir is None:
+        student_dir = Path(source_dir).parent / "student"
     notebooks = source_notebooks(source_dir)
     if names:
         unknown = set(names) - {nb.stem for nb in notebooks}
@@ -249,12 +299,13 @@ def _rows_from_gradebook(course, submissions, failed):
     return rows
 
 
-def grade(paths, csv_out=None, timeout=30, source_dir=SOURCE, keep=None):
+def grade(paths, csv_out=None, timeout=30, source_dir=None, keep=None):
     """Autograde submissions with nbgrader; return the rows (and write them as CSV).
 
     ``timeout`` is the limit per cell in seconds: a cell that runs longer is stopped
     and scores 0; the rest of the notebook and the other notebooks are still graded.
     ``keep``: a directory to keep the scratch nbgrader course in (for inspection).
+    ``source_dir``: the answer keys (default: ``source/`` of :func:`find_exercises`).
     """
     if not (isinstance(timeout, (int, float)) and 0 < timeout <= 3600):
         raise ParameterError(f"timeout must be in (0, 3600] seconds, got {timeout!r}")
@@ -299,21 +350,28 @@ def summary(rows):
 
 
 # ------------------------------------------------------------------------- command line
+_EXERCISES_HELP = ("the course's exercises folder, with source/ and student/ (default: "
+                   "./exercises, else the repository of an editable install)")
+
+
 def add_parser(sub):
     """Add ``exercises {release,grade}`` to the projlib command line."""
     ex = sub.add_parser(
         "exercises", help="release or grade the exercise notebooks (nbgrader underneath)",
-        description="Instructor tools: release the student notebooks from exercises/source/, "
-                    "or autograde submissions with nbgrader in a scratch course directory.")
+        description="Instructor tools: release the student notebooks from EXERCISES/source/, "
+                    "or autograde submissions with nbgrader in a scratch course directory. "
+                    "EXERCISES is the course's exercises/ folder (--exercises DIR); it is not "
+                    "part of an installed projlib.")
     exsub = ex.add_subparsers(dest="action", metavar="ACTION", parser_class=sub._parser_class)
     exsub.required = True
-    rel = exsub.add_parser("release", help="write exercises/student/ from exercises/source/")
+    rel = exsub.add_parser("release", help="write EXERCISES/student/ from EXERCISES/source/")
     rel.add_argument("names", nargs="*", metavar="NN_topic",
                      help="only these notebooks (default: all)")
-    rel.add_argument("--source", default=str(SOURCE), metavar="DIR",
-                     help="source notebooks (default: exercises/source)")
-    rel.add_argument("--out", default=str(STUDENT), metavar="DIR",
-                     help="where to write the student notebooks (default: exercises/student)")
+    rel.add_argument("--exercises", default=None, metavar="DIR", help=_EXERCISES_HELP)
+    rel.add_argument("--source", default=None, metavar="DIR",
+                     help="source notebooks (default: EXERCISES/source)")
+    rel.add_argument("--out", default=None, metavar="DIR",
+                     help="where to write the student notebooks (default: EXERCISES/student)")
     gr = exsub.add_parser(
         "grade", help="autograde submitted notebooks and write one CSV row per exercise",
         description="Each SUBMISSION is a notebook STUDENT/NN_topic.ipynb (the student id is the "
@@ -322,8 +380,9 @@ def add_parser(sub):
     gr.add_argument("--csv", required=True, metavar="OUT", help="CSV file to write")
     gr.add_argument("--timeout", type=float, default=30.0, metavar="S",
                     help="time limit per cell in seconds (default 30)")
-    gr.add_argument("--source", default=str(SOURCE), metavar="DIR",
-                    help="source notebooks with the answer key (default: exercises/source)")
+    gr.add_argument("--exercises", default=None, metavar="DIR", help=_EXERCISES_HELP)
+    gr.add_argument("--source", default=None, metavar="DIR",
+                    help="source notebooks with the answer key (default: EXERCISES/source)")
     gr.add_argument("--keep", default=None, metavar="DIR",
                     help="keep nbgrader's course directory (gradebook, autograded notebooks) here")
     return ex
@@ -331,11 +390,17 @@ def add_parser(sub):
 
 def run(args):
     """Execute a parsed ``exercises`` command; returns the exit code."""
+    source = args.source
+    if source is None:
+        source = find_exercises(args.exercises) / "source"
     if args.action == "release":
-        for path in release(args.source, args.out, names=args.names or None):
+        out = args.out
+        if out is None:        # EXERCISES/student, or student/ next to --source
+            out = (Path(args.exercises) if args.exercises else Path(source).parent) / "student"
+        for path in release(source, out, names=args.names or None):
             print(path)
         return 0
-    rows = grade(args.submissions, args.csv, timeout=args.timeout, source_dir=args.source,
+    rows = grade(args.submissions, args.csv, timeout=args.timeout, source_dir=source,
                  keep=args.keep)
     for (student, assignment), (points, top) in sorted(summary(rows).items()):
         print(f"{student:20s} {assignment:18s} {points:g}/{top:g}")

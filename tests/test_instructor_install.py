@@ -1,0 +1,89 @@
+"""The instructor tooling from an ordinary (non-editable) install, as in a JupyterHub image.
+
+An installed projlib has no ``exercises/`` next to it: the exercises are found with
+``--exercises DIR`` or from ``./exercises``.  The install here is a copy of the package in a
+temporary folder, first on ``PYTHONPATH``, and every command runs from a folder outside the
+repository, so nothing can be found relative to the checkout.
+"""
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import projlib
+
+ROOT = Path(__file__).resolve().parent.parent
+EXERCISES = ROOT / "exercises"
+
+
+@pytest.fixture(scope="module")
+def installed(tmp_path_factory):
+    """(site, env, cwd): projlib copied into ``site``, an environment importing that copy."""
+    site = tmp_path_factory.mktemp("site-packages")
+    shutil.copytree(Path(projlib.__file__).parent, site / "projlib",
+                    ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    cwd = tmp_path_factory.mktemp("elsewhere")
+    env = dict(os.environ, PYTHONPATH=str(site))
+    return site, env, cwd
+
+
+def _projlib(installed, *args):
+    """``python -m projlib ARGS`` in the installed environment; the same process first checks
+    that the projlib it imports is the copy, not the repository."""
+    site, env, cwd = installed
+    code = ("import sys, runpy, projlib; from pathlib import Path; "
+            f"assert Path(projlib.__file__).resolve().parent == Path({str(site)!r}).resolve() "
+            "/ 'projlib', projlib.__file__; "
+            "sys.argv = ['projlib'] + sys.argv[1:]; "
+            "runpy.run_module('projlib', run_name='__main__', alter_sys=True)")
+    return subprocess.run([sys.executable, "-c", code, *args], cwd=cwd, env=env,
+                          capture_output=True, text=True, check=False)
+
+
+def test_the_copy_has_no_repository_around_it(installed):
+    site, _, cwd = installed
+    assert not (site / "exercises").exists() and not (site / "pyproject.toml").exists()
+    assert not (cwd / "exercises").exists()
+    assert ROOT not in cwd.resolve().parents
+
+
+def test_release_from_an_installed_package_writes_exercises_student_exactly(installed, tmp_path):
+    out = tmp_path / "student"
+    proc = _projlib(installed, "exercises", "release", "--exercises", str(EXERCISES),
+                    "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    expected = sorted(EXERCISES.joinpath("student").glob("*.ipynb"))
+    assert sorted(p.name for p in out.glob("*.ipynb")) == [p.name for p in expected]
+    assert proc.stdout.split() == [str(out / p.name) for p in expected]
+    for p in expected:
+        assert (out / p.name).read_bytes() == p.read_bytes(), (
+            f"exercises/student/{p.name} is not what release writes from an install")
+
+
+@pytest.mark.parametrize("action", [["release"], ["grade", "submitted", "--csv", "grades.csv"]])
+def test_without_exercises_an_installed_package_asks_for_the_option(installed, action):
+    proc = _projlib(installed, "exercises", *action)
+    assert proc.returncode == 2
+    assert proc.stdout == ""
+    assert proc.stderr.startswith("projlib: error: no exercises folder found: pass --exercises DIR")
+    assert proc.stderr.count("\n") == 1
+
+
+def test_a_folder_without_source_is_rejected_by_name(installed):
+    _, _, cwd = installed
+    proc = _projlib(installed, "exercises", "release", "--exercises", str(cwd))
+    assert proc.returncode == 2
+    assert "--exercises must be a folder with source/" in proc.stderr
+
+
+def test_find_exercises_takes_the_current_directory_then_the_checkout(installed, tmp_path,
+                                                                     monkeypatch):
+    from projlib.course import instructor
+    (tmp_path / "exercises" / "source").mkdir(parents=True)
+    monkeypatch.chdir(tmp_path)
+    assert instructor.find_exercises() == tmp_path / "exercises"
+    monkeypatch.chdir(installed[2])      # no exercises/ here: the checkout of this projlib
+    assert instructor.find_exercises() == EXERCISES
