@@ -12,6 +12,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import nbgrader  # noqa: F401  (the test extra: these tests run nbgrader itself)
 import pytest
 
 from projlib.course import checks, instructor
@@ -21,8 +22,6 @@ SOURCE = ROOT / "exercises" / "source"
 STUDENT = ROOT / "exercises" / "student"
 LESSONS = ("01_vacuum", "02_drag", "03_lift", "04_combined", "05_perturbation", "06_runup",
            "07_real_sports")
-
-pytest.importorskip("nbgrader")
 
 
 def _load(path):

@@ -428,9 +428,10 @@ def test_row_15_series_outside_its_useful_range_refuses():
 
 
 # ------------------------------------------------- looping flights against DOP853
-def reference_landing(eps_d, eps_l, theta, zeta, t_max=20000.0):
+def reference_landing(eps_d, eps_l, theta, zeta, t_max=20000.0, dips=False):
     """x at the first downward crossing of zeta, or None: the energy q**2/2 + y
-    (which drag only lowers) falls below zeta first, or t_max passes."""
+    (which drag only lowers) falls below zeta first, or t_max passes.  With
+    ``dips``: (x, the number of lowest points above zeta passed before landing)."""
     def rhs(t, s):
         x, y, u, v = s
         q = math.hypot(u, v)
@@ -443,10 +444,17 @@ def reference_landing(eps_d, eps_l, theta, zeta, t_max=20000.0):
     def spent(t, s):
         return 0.5 * (s[2] ** 2 + s[3] ** 2) + s[1] - zeta + 1e-9
     spent.terminal, spent.direction = True, -1
+
+    def lowest(t, s):          # v turns from down to up: a lowest point of the loop
+        return s[3]
+    lowest.direction = 1
     sol = solve_ivp(rhs, (0.0, t_max), [0.0, 0.0, math.cos(theta), math.sin(theta)],
-                    method="DOP853", rtol=1e-12, atol=1e-14, events=(down, spent))
+                    method="DOP853", rtol=1e-12, atol=1e-14, events=(down, spent, lowest))
     events = [k for k, t in enumerate(sol.t_events[0]) if t > 1e-9]
-    return None if not events else sol.y_events[0][events[0]][0]
+    x = None if not events else sol.y_events[0][events[0]][0]
+    if not dips:
+        return x
+    return x, sum(1 for s in sol.y_events[2] if s[1] > zeta)
 
 
 def looping_case(seed):
@@ -456,15 +464,29 @@ def looping_case(seed):
 
 
 def check_looping(seed):
+    """projlib's range of a looping flight is DOP853's, or both say it never lands, or
+    projlib gives up (TooManyLoopsError, saying how far it followed the flight) on a
+    flight that DOP853 does not see land within those loops either."""
     eps_d, eps_l, theta, zeta = looping_case(seed)
     model = Q(eps_d, eps_l)
+    gave_up = None
     with time_limit():
         try:
             x = pl.flight_range(model, theta, zeta)
         except NoLandingError:
             x = None
-        except ConvergenceError:
-            return "gave up"
+        except pl.errors.TooManyLoopsError as exc:
+            gave_up = str(exc)
+    if gave_up is not None:
+        m = re.fullmatch(r"gave up after following (\d+) integration steps \((\d+) loops\) of "
+                         r"the flight without it coming down to zeta = (\S+); it may still "
+                         r"land later", gave_up)
+        assert m and float(m.group(3)) == zeta, (seed, gave_up)
+        followed = int(m.group(2))
+        ref, ref_dips = reference_landing(eps_d, eps_l, theta, zeta, dips=True)
+        # the flight projlib gave up on does not land within the loops it followed
+        assert ref is None or ref_dips >= followed, (seed, followed, ref, ref_dips)
+        return "gave up"
     ref = reference_landing(eps_d, eps_l, theta, zeta)
     if x is None:
         assert ref is None, (seed, eps_d, eps_l, theta, zeta, ref)

@@ -6,7 +6,7 @@ import pathlib
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 import projlib as pl
@@ -49,7 +49,14 @@ def fast(model, zeta=0.0, gamma=0.0):
 def test_fast_optimum_equals_the_general_and_the_global_search(a, b, z, g):
     model = pl.LinearAero(a, b)
     got = fast(model, z, g)
-    if got is None:                     # declined: optimum_angle searches as before
+    if got is None:      # declined: optimum_angle searches instead, and finds the global optimum
+        try:
+            ref = global_search(model, z, g)
+        except pl.errors.ProjlibError as exc:
+            with pytest.raises(type(exc)):
+                pl.optimum_angle(model, z, g)
+        else:
+            assert pl.optimum_angle(model, z, g).psi == pytest.approx(ref.psi, abs=1e-9)
         return
     p = got[0]
     for route in (general_search, global_search):
@@ -146,8 +153,7 @@ def apex_gap(model, theta, zeta):
        b=st.one_of(st.just(0.0), st.floats(0.0, 1.5)),
        z=st.one_of(st.just(0.0), st.floats(-5.0, 0.45)))
 def test_vectorised_ranges_equal_one_flight_per_angle(a, b, z):
-    if a == b == 0.0 or a == 0.0 and z == 0.0:      # closed forms of their own
-        return
+    assume(not (a == b == 0.0 or a == 0.0 and z == 0.0))     # closed forms of their own
     model = pl.LinearAero(a, b)
     th = np.linspace(0.0, math.pi / 2, 37)
     got = curves.range_curve(model, th, z)

@@ -10,9 +10,7 @@ from matplotlib.colors import to_rgb
 
 import projlib as pl
 from projlib import formulas, runup
-from projlib.course import curves
-
-plotting = pytest.importorskip("projlib.course.plotting")
+from projlib.course import curves, plotting
 
 
 @pytest.fixture(scope="module")

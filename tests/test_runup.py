@@ -5,6 +5,8 @@ Units throughout: speeds in w, lengths and zeta in w**2/g, times in w/g (erratum
 import dataclasses
 import math
 
+import mpmath as mp  # sympy's dependency: the 40-digit reference roots
+import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -182,7 +184,6 @@ def test_optimum_uses_eq20_exactly_where_the_switching_rule_says():
 
 
 def test_optimum_is_within_a_few_ulps_of_a_40_digit_root():
-    mp = pytest.importorskip("mpmath")
     mp.mp.dps = 40
     cases = [(1e-10, 0.0), (1e-8, 0.0), (1e-3, -0.3), (0.1, 0.25), (0.5, -0.3), (0.6, -0.3),
              (1.0, 0.0), (1.0 + 3e-8, 0.0), (1.6, -0.3), (2.0, 0.45), (10.0, -1.0),
@@ -304,7 +305,6 @@ def test_the_result_is_a_frozen_record_of_plain_floats():
 
 
 def test_integer_and_numpy_inputs_are_accepted():
-    np = pytest.importorskip("numpy")
     assert runup.optimum(1, 0).psi == pytest.approx(math.pi / 3, rel=1e-15)
     assert runup.optimum(np.float64(0.6), np.float32(-0.3)).theta_deg == pytest.approx(
         runup.optimum(0.6, float(np.float32(-0.3))).theta_deg, rel=1e-15)

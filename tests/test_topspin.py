@@ -1,6 +1,7 @@
 """Topspin: the quadratic law (Eq. 4) with a downforce, eps_L < 0, against an independent
 integration (scipy's LSODA, not the library's DOP853) and an independent optimum search."""
 import math
+import re
 
 import numpy as np
 import pytest
@@ -57,16 +58,18 @@ def test_a_strong_downforce_with_little_drag_loops_and_is_refused_not_mis_solved
         eps_d, eps_l, zeta):
     # the mirror image of a lifting flight launched backwards: it curls and climbs
     # (LSODA: the first case lands only after many loops, at x = -41, t = 84)
-    for deg in (60.0,):
-        th = math.radians(deg)
-        ref = _reference(eps_d, eps_l, th, zeta)
-        try:
-            r = pl.flight_range(pl.QuadraticAero(eps_d, eps_l), th, zeta)
-        except TooManyLoopsError:
-            continue                        # "gave up after 30 loops; it may still land later"
-        except NoLandingError:
-            assert ref is None
-            continue
+    th = math.radians(60.0)
+    ref = _reference(eps_d, eps_l, th, zeta)
+    try:
+        r = pl.flight_range(pl.QuadraticAero(eps_d, eps_l), th, zeta)
+    except TooManyLoopsError as exc:
+        # refused, and said so; a flight given up lands, if at all, only after many loops
+        # (a flight without loops comes down to zeta = -3 within t = 3)
+        assert re.search(r"gave up after .* \(\d+ loops\).* may still land later", str(exc))
+        assert ref is None or ref[1] > 10.0, ref
+    except NoLandingError:
+        assert ref is None
+    else:
         assert r == pytest.approx(ref[0], rel=1e-8)
 
 

@@ -8,8 +8,7 @@ import pytest
 
 import projlib as pl
 from projlib import formulas, runup
-
-W = pytest.importorskip("projlib.course.widgets")
+from projlib.course import widgets as W
 
 
 def cases():
