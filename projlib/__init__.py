@@ -2,7 +2,8 @@
 
 Dimensionless models (Vacuum, LinearAero Eq. 9, QuadraticAero Eq. 4, Wind), their
 flights and optimum angles, the paper's closed forms and perturbation series,
-and the run-up (extended projection) model.  See DESIGN.md for the API.
+and the run-up (extended projection) model.  docs/architecture.md describes the
+layers; README.md, "Using the library", the API.
 
 >>> import projlib as pl
 >>> round(pl.optimum_angle(pl.Vacuum()).theta_deg, 9)

@@ -246,7 +246,7 @@ def test_row_6_landing_at_the_apex_is_the_touch(model):
 def test_row_7_stiff_integration_is_a_convergence_error_not_a_warning():
     from scipy.integrate import ode
 
-    from projlib.core import ode as _quadratic
+    from projlib.core import ode as engine
 
     solver = ode(lambda t, y: [-1e9 * (y[0] - math.cos(t))])
     solver.set_integrator("dop853", nsteps=100000)
@@ -254,7 +254,7 @@ def test_row_7_stiff_integration_is_a_convergence_error_not_a_warning():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         with pytest.raises(ConvergenceError, match="stiff"):
-            _quadratic._checked_integrate(solver, 100.0)
+            engine._checked_integrate(solver, 100.0)   # no public name: the ODE engine's guard
 
 
 def test_row_8_a_search_that_gives_up_is_a_convergence_error():
@@ -264,7 +264,7 @@ def test_row_8_a_search_that_gives_up_is_a_convergence_error():
 
 
 def test_row_8_a_flight_of_95_dips_is_followed_to_its_landing():
-    from projlib.flight.flights import _land
+    from projlib.core.ode import land_ode  # the integrated landing (lift: no closed form)
     eps_d, eps_l, theta, zeta = (0.002182984366671015, 1.271136666241173, 0.8286620868471432,
                                  -0.7744250183760878)
     with time_limit():
@@ -273,12 +273,12 @@ def test_row_8_a_flight_of_95_dips_is_followed_to_its_landing():
     assert x == pytest.approx(309.97, abs=0.01)
     # a count, but safe: every dip bottom is >= 0.0019 above zeta (solve_ivp), far beyond the
     # touch tolerance, so last-bit changes of the steps cannot add or lose one
-    assert _land(Q(eps_d, eps_l), complex(math.cos(theta), math.sin(theta)), zeta).dips == 95
+    assert land_ode(Q(eps_d, eps_l), complex(math.cos(theta), math.sin(theta)), zeta).dips == 95
 
 
 def test_row_8_a_flight_too_long_to_follow_gives_up_without_saying_never():
-    from projlib.flight.flights import _land
-    res = _land(Q(0.002, 1.3), complex(math.cos(0.8), math.sin(0.8)), -0.77, max_steps=1000)
+    from projlib.core.ode import land_ode
+    res = land_ode(Q(0.002, 1.3), complex(math.cos(0.8), math.sin(0.8)), -0.77, max_steps=1000)
     # the budget sets the count, not step-size control: the flight needs ~5300 steps to land
     assert res.status is pl.core.landing.Status.LOOP_LIMIT and res.steps == 1001
     with pytest.raises(pl.errors.TooManyLoopsError, match="gave up.*may still land"):

@@ -31,7 +31,8 @@ LESSON_WORD = re.compile(r"\b[Ll]essons? (0\d)\b")
 
 
 def _documents():
-    docs = [ROOT / "README.md", ROOT / "notebooks" / "README.md", ERRATA]
+    docs = [ROOT / "README.md", ROOT / "notebooks" / "README.md", ERRATA,
+            ROOT / "docs" / "architecture.md", ROOT / "exercises" / "README.md"]
     docs += sorted((ROOT / "benchmarks").glob("README.md"))
     docs += sorted((ROOT / "notebooks").glob("0[1-6]_*.ipynb"))
     return [d for d in docs if d.exists()]

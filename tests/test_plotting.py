@@ -209,8 +209,8 @@ def test_every_figure_has_a_title_and_an_alt_text_saying_what_it_shows(figs, nam
     assert fig.course_title.startswith(f"Figure {number}.")
     alt = plotting.alt_text(fig)
     assert len(alt) > 150 and alt == fig.get_label()
-    titles = [ax.get_title() for ax in fig.axes] + [fig._suptitle.get_text() if fig._suptitle
-                                                   else ""]
+    # the axes' titles and the figure's texts (a suptitle is one of fig.texts)
+    titles = [ax.get_title() for ax in fig.axes] + [t.get_text() for t in fig.texts]
     assert fig.course_title in titles
 
 

@@ -30,7 +30,7 @@ def test_slider_extremes_draw_or_explain(name, value):
 def test_explorer_follows_the_dropdown_and_sets_no_image_tooltip():
     ex = sw.sports_explorer()
     assert ex.image.value[:4] == b"\x89PNG"
-    assert not ex.image.tooltip                    # a tooltip breaks the Image view (DESIGN 5)
+    assert not ex.image.tooltip                    # a tooltip on an Image breaks its browser view
     ex.sport.value = "long jump"
     assert ex.controls["speed"].value == sports.PRESETS["long jump"].speed     # a copy
     assert ex.controls["spin"].disabled

@@ -1,5 +1,6 @@
 """projlib.course.widgets: each explorer's update at every control's minimum, maximum and default,
 and the builders (no browser needed)."""
+import html
 import math
 import numbers
 
@@ -151,7 +152,7 @@ def test_builder_returns_a_vbox_with_a_picture_before_any_interaction(explorers,
             assert (w.min, w.max) == (c.min, c.max) and w.continuous_update is False
     # The alt text is in the HTML line; a tooltip on an Image breaks its browser view.
     assert ex.image.tooltip is None
-    assert ex.alt and f"Picture: {W._html(ex.alt)}" in ex.text.value
+    assert ex.alt and f"Picture: {ex.alt}" in html.unescape(ex.text.value)
 
 
 def test_moving_a_slider_redraws_the_explorer(explorers):

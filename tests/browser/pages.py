@@ -1,6 +1,6 @@
 """What the browser suite reads from and does to a page: JupyterLab's notebook and the explorers.
 
-Selectors are those of JupyterLab 4 and ipywidgets 8 (see DESIGN.md, "Facts about the tools").
+Selectors are those of JupyterLab 4 and ipywidgets 8 (the versions pyproject.toml requires).
 """
 import re
 import time
