@@ -1,4 +1,4 @@
-"""Requirement 4 of issue 9: every public function answers or raises within 10 s.
+"""Every public function answers or raises within 10 s, whatever its arguments.
 
 Runs a broad set of extreme calls of the public API and of the CLI, each in a
 fresh process (``python -W error``, so a stray warning counts as a failure)

@@ -6,7 +6,7 @@ machine load hits every method alike):
 * ``projlib``   ``pl.optimum_angle(model, zeta, gamma)`` (the Newton fast path
                 of ``_linear.optimum_linear`` where it verifies itself);
 * ``search``    the same call with the fast path switched off: the general
-                bracketed secant search on dL/dtheta (the previous route);
+                bracketed secant search on dL/dtheta that every model takes;
 * ``ivp``       the straightforward default method of run.py: solve_ivp (RK45,
                 default tolerances) + minimize_scalar(method="bounded").
 

@@ -1,4 +1,4 @@
-"""Cold and warm times of projlib.perturbation (issue 9, row 14: an answer within 2 s).
+"""Cold and warm times of projlib.perturbation (the target: an answer within 2 s, cold).
 
 Each cold call runs in a fresh process: ``import projlib`` first (not counted),
 then the call, which imports sympy and derives (or reads) the series; then the

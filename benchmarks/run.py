@@ -55,14 +55,14 @@ LATEST = os.path.join(RESULTS, "latest.json")
 
 METHODS = ("projlib", "paper", "ivp default", "ivp tight")
 
-# targets (from the issue)
-QUAD_ERROR_RAD = 1e-9
-TIGHT_SPEEDUP = 10.0
-DEFAULT_SPEEDUP = 2.0          # issue 13: >= 2x the straightforward defaults
-LINEAR_SPEEDUP = 50.0          # issue 13 (was 100)
-CURVE_SECONDS = 0.05           # issue 13 (was 1 s)
-QUAD_FLIGHTS = 3.0             # issue 13: mean flights per quadratic-law optimum
-CURVE_FLIGHTS = 2.0            # issue 13: mean flights per optimum along a warm curve
+# targets, checked and printed as PASS/MISS (never a test)
+QUAD_ERROR_RAD = 1e-9          # error of a quadratic-law optimum against the reference
+TIGHT_SPEEDUP = 10.0           # x faster than solve_ivp + minimize_scalar, tight tolerances
+DEFAULT_SPEEDUP = 2.0          # x faster than the same at their default tolerances
+LINEAR_SPEEDUP = 50.0          # x faster for the linearized model than the default (RK45) way
+CURVE_SECONDS = 0.05           # the Figure-1 curve of 100 optima, warm and cold
+QUAD_FLIGHTS = 3.0             # mean flights per quadratic-law optimum
+CURVE_FLIGHTS = 2.0            # mean flights per optimum along a warm curve
 PREVIOUS = os.path.join(RESULTS, "previous.json")
 EXPLORER_MS = 50.0
 CURVE_EPS = np.linspace(0.01, 1.0, 100)
@@ -306,7 +306,8 @@ def bench_curve(args):
                     "median_s": statistics.median(times), "times_s": times,
                     "flights_per_optimum": sum(flights) / max(len(flights), 1),
                     "failed_points": len({e for e, _ in failed}), "failures": failed[:10]}
-    # the keys of before issue 13 (cold curve), so that old and new tables compare
+    # the cold curve's numbers at the top level, where results/previous.json of an older
+    # run keeps them, so that the two runs compare
     return {**out["cold"], "warm": out["warm"]}
 
 

@@ -1,7 +1,7 @@
 """The exercise notebooks and their nbgrader tooling (release, grade, validate).
 
-The grading tests run nbgrader for real (a few seconds per notebook on an idle
-machine); they grade one lesson, 01_vacuum, with a handful of submissions.
+The grading tests run nbgrader for real, whose start-up costs seconds: they grade one
+lesson, 01_vacuum, with a handful of submissions in a single nbgrader run.
 """
 import copy
 import csv

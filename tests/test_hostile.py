@@ -1,6 +1,7 @@
-"""Hostile inputs (issue 9): every public function answers with finite plain floats
-or raises a projlib error that names the parameter, its value and the allowed range,
-within a time limit, with no warning; one regression test per row of the issue."""
+"""Hostile inputs: every public function answers with finite plain floats or raises a
+projlib error that names the parameter, its value and the allowed range, within a time
+limit, with no warning.  The ``test_row_N_...`` tests group the inputs by kind (row 7:
+stiff integration, row 8: flights that loop, row 14: the series' speed, ...)."""
 import math
 import re
 import signal
@@ -18,7 +19,7 @@ import projlib as pl
 from projlib import formulas, perturbation, runup
 from projlib.errors import ConvergenceError, NoLandingError, ParameterError
 
-LIMIT = 10.0                                    # seconds per call (issue 9, point 4)
+LIMIT = 10.0                                    # seconds per call: an answer or an error by then
 Q = pl.QuadraticAero
 
 # ------------------------------------------------------------- the whole float line
@@ -511,7 +512,7 @@ def test_looping_flights_agree_with_an_independent_dop853_large(seed):
 @pytest.mark.parametrize("zeta, gamma", [(0.49, 0.0), (0.4999999, 0.0), (-0.3, 0.6), (0.0, 1000.0)])
 def test_negligible_air_gives_the_vacuum_optimum(model, zeta, gamma):
     """Air below rounding: the vacuum's optimum (Eq. 10 or the run-up cubic), not
-    a search that fails on the hair-thin feasible range near zeta = 1/2 (sweep)."""
+    a search that fails on the hair-thin feasible range near zeta = 1/2."""
     got = pl.optimum_angle(model, zeta, gamma)
     vac = pl.optimum_angle(pl.Vacuum(), zeta, gamma)
     # both take the same closed form: asin(1/sqrt(2 - 2 zeta)) or runup.optimum(gamma, zeta).psi
@@ -522,7 +523,8 @@ def test_negligible_air_gives_the_vacuum_optimum(model, zeta, gamma):
 @pytest.mark.parametrize("zeta", [-1.0, -1000.0])
 def test_linear_glide_lands_without_visiting_every_turning_time(zeta):
     """LinearAero(1000, 1000) glides down at 45 deg after ~1e-2 time units, while v
-    keeps turning every pi/1000 (sweep: over 30 s).  Against an independent Radau run."""
+    keeps turning every pi/1000: visiting every turning time would take minutes, the glide
+    is solved directly.  Against an independent Radau run."""
     from scipy.integrate import solve_ivp
 
     a = b = 1000.0

@@ -1,4 +1,4 @@
-"""The lessons' code cells stay short and repeat no helper (issue 12, section 4)."""
+"""The lessons' code cells stay short and repeat no helper (the helpers live in projlib.course)."""
 import json
 import re
 from pathlib import Path

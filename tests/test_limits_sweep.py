@@ -1,4 +1,4 @@
-"""A sample of benchmarks/limits_sweep.py (requirement 4 of issue 9): extreme calls answer
+"""A sample of benchmarks/limits_sweep.py: extreme calls answer
 or raise a projlib error, with no warning, within 10 s each.  Behind the fuzz marker
 (it starts fresh processes); the full sweep is the benchmark script."""
 import sys

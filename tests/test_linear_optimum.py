@@ -17,7 +17,7 @@ from projlib.optimum import search as optimum
 
 
 def general_search(model, zeta=0.0, gamma=0.0):
-    """optimum_angle with the closed-form fast path switched off (the previous route)."""
+    """optimum_angle with the closed-form fast path switched off (the search every model takes)."""
     saved = type(model).exact_optimum
     type(model).exact_optimum = Model.exact_optimum
     try:

@@ -349,7 +349,7 @@ def test_order_zero_is_the_vacuum():
 
 
 def test_series_is_cached_and_numeric_calls_reuse_one_derivation():
-    # a cache check, not a wall clock (timings flake under load)
+    # a cache check, not a wall clock: a timing would depend on the machine and its load
     assert perturbation.series(3) is perturbation.series(3)
     perturbation.optimum_angle(0.1, 0.5, order=3, zeta=-0.3)
     perturbation.flight_range(0.1, 0.5, 0.7, order=3, zeta=-0.3)

@@ -74,7 +74,8 @@ def test_a_strong_downforce_with_little_drag_loops_and_is_refused_not_mis_solved
 
 
 def test_the_balance_of_drag_and_downforce_is_not_taken_for_no_air():
-    # eps_d + eps_l = 0: the flight feels the air (a closed-form shortcut once summed them)
+    # eps_d + eps_l = 0: the forces do not cancel (drag acts along the velocity, the downforce
+    # across it), so the flight is not the vacuum's and no closed form for no air applies
     th = math.radians(45.0)
     ref = _reference(0.5, -0.5, th, 0.0)
     assert pl.flight_range(pl.QuadraticAero(0.5, -0.5), th) == pytest.approx(ref[0], rel=1e-8)
