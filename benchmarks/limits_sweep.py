@@ -71,7 +71,8 @@ ANGLES = ["0.0", "1e-300", "0.7", "math.pi / 2"]
 HEIGHTS = ["-1000.0", "0.0", "0.3"]
 
 
-def api_calls():
+def _flight_calls():
+    """Flights and optima of every model at extreme angles, heights and speeds."""
     calls = []
     for m in MODELS:
         for th in ANGLES:
@@ -84,6 +85,12 @@ def api_calls():
             calls.append(f"pl.optimum_angle({m}, {z}).theta")
         calls.append(f"pl.optimum_angle({m}, -1000.0, 1000.0).theta")
         calls.append(f"pl.optimum_angle({m}, 0.0, 1000.0).theta")
+    return calls
+
+
+def _formula_calls():
+    """The paper's closed forms at extreme heights and lift."""
+    calls = []
     for z in ("-1000.0", "0.0", "0.5", "-1e308"):
         calls += [f"formulas.vacuum_optimum_angle({z})", f"formulas.vacuum_max_range({z})",
                   f"formulas.vacuum_range(0.7, {z})", f"formulas.vacuum_flight_time(math.pi/2, {z})"]
@@ -92,6 +99,12 @@ def api_calls():
                   f"formulas.lift_only_optimum_angle({b})", f"formulas.cohen_angle({b})",
                   f"formulas.perturbation_optimum_angle({b}, 1.0)"]
     calls.append("formulas.vacuum_range(np.linspace(0, math.pi/2, 100001), -1000.0).sum()")
+    return calls
+
+
+def _perturbation_calls():
+    """The perturbation series at the lowest and highest orders."""
+    calls = []
     for order in (0, 8):
         for z in ("-1000.0", "-0.3", "0.0", "0.4999999999"):
             calls.append(f"pl.perturbation.optimum_angle(0.1, 0.5, order={order}, zeta={z})")
@@ -105,12 +118,24 @@ def api_calls():
               "str(pl.perturbation.series(8).L_coefficients[8])[:40]",
               "str(pl.perturbation.series(4, zeta=pl.perturbation.SYMBOLS.zeta).theta_opt)[:40]",
               "str(pl.perturbation.series(8, zeta=pl.perturbation.SYMBOLS.zeta).theta_opt)[:40]"]
+    return calls
+
+
+def _runup_calls():
+    """The run-up model at extreme gamma and heights."""
+    calls = []
     for g in ("0.0", "1e-300", "1.0", "1000.0"):
         for z in ("-1000.0", "0.0", "0.4999999"):
             calls += [f"runup.optimum({g}, {z}).psi", f"runup.brute_force_optimum({g}, {z})",
                       f"runup.eq20_cos_psi({g}, {z})", f"runup.range_for_psi({g}, 0.7, {z})"]
         calls += [f"runup.launch_speed({g}, math.pi/2)", f"runup.projection_angle({g}, 1e-300)",
                   f"runup.max_launch_angle({g})", f"runup.launch_velocity({g}, math.pi/2)"]
+    return calls
+
+
+def _sports_calls():
+    """Every kind of sports preset at extreme speeds, spins and heights."""
+    calls = []
     for name in ("shot put (men)", "long jump", "javelin (men)", "discus (men)",
                  "baseball (batted)", "golf ball (driver)", "soccer ball (kick)",
                  "tennis ball (serve)", "table-tennis ball", "badminton shuttlecock"):
@@ -123,6 +148,12 @@ def api_calls():
               "sports.optimum('shot put (men)', 14.0, release_height=1000.0).range",
               "sports.Air(altitude=20000.0, temperature=50.0, humidity=1.0).density",
               "len(sports.preset_table())"]
+    return calls
+
+
+def _curve_calls():
+    """The course's curves for extreme models."""
+    calls = []
     for m in ("Q(1000.0, 1000.0)", "Q(0.01, 10.0)", "L(1000.0, 1000.0)", "V()"):
         calls += [f"curves.range_curve_deg({m}, -1000.0)[1].sum()",
                   f"curves.angle_losses({m}, -1000.0)",
@@ -131,6 +162,11 @@ def api_calls():
     calls += ["curves.numerical_optima(lambda e: Q(e), [0.0, 1.0, 1000.0])",
               "curves.numerical_optima(lambda e: Q(0.01, e), [0.0, 5.0, 1000.0], -1.0)"]
     return calls
+
+
+def api_calls():
+    return (_flight_calls() + _formula_calls() + _perturbation_calls()
+            + _runup_calls() + _sports_calls() + _curve_calls())
 
 
 def cli_calls():

@@ -94,26 +94,19 @@ def test_the_answer_key_is_executed_without_errors_and_every_check_passes(name):
             assert "✓" in text and "✗" not in text, _src(cell)
 
 
-@pytest.mark.parametrize("name", LESSONS)
-def test_student_notebooks_hide_solutions_hidden_tests_outputs_and_values(name):
-    source, student = _load(SOURCE / f"{name}.ipynb"), _load(STUDENT / f"{name}.ipynb")
-    text = STUDENT.joinpath(f"{name}.ipynb").read_text(encoding="utf-8")
-    for marker in ("BEGIN SOLUTION", "END SOLUTION", "BEGIN HIDDEN TESTS", "END HIDDEN TESTS"):
-        assert marker not in text
-    for cell in student["cells"]:
-        if cell["cell_type"] == "code":
-            assert cell["outputs"] == [] and cell["execution_count"] is None
-    # every solution line of the key is gone from the code (the instructions may quote one)
-    prompt = "\n".join(_src(c) for c in student["cells"] if c["cell_type"] == "code")
+def _solution_lines(source):
+    """The key's solution and hidden-test lines long enough to be recognised (no comments)."""
     for cell in source["cells"]:
-        src = _src(cell)
-        for block in re.findall(r"### BEGIN (?:SOLUTION|HIDDEN TESTS)\n(.*?)### END", src, re.DOTALL):
-            for line in block.splitlines():
-                line = line.strip()
+        blocks = re.findall(r"### BEGIN (?:SOLUTION|HIDDEN TESTS)\n(.*?)### END", _src(cell),
+                            re.DOTALL)
+        for block in blocks:
+            for line in map(str.strip, block.splitlines()):
                 if len(line) > 12 and not line.startswith("#"):
-                    assert line not in prompt, line
-    # no expected value of this lesson's checks, in any common rounding
-    lesson = name[:2]
+                    yield line
+
+
+def _expected_values_as_text(lesson):
+    """Each numeric check's expected value of a lesson, in every common rounding."""
     for exercise, c in checks.CHECKS.items():
         if exercise.startswith(lesson) and c.kind == "number":
             value = float(c.expected())
@@ -121,7 +114,24 @@ def test_student_notebooks_hide_solutions_hidden_tests_outputs_and_values(name):
                 for rep in {f"{value:.{digits}g}", f"{abs(value):.{digits}g}",
                             f"{value:.{digits}f}", f"{abs(value):.{digits}f}"}:
                     if len(rep.strip("-0.")) >= 3:
-                        assert rep not in text, (exercise, rep)
+                        yield exercise, rep
+
+
+@pytest.mark.parametrize("name", LESSONS)
+def test_student_notebooks_hide_solutions_hidden_tests_outputs_and_values(name):
+    source, student = _load(SOURCE / f"{name}.ipynb"), _load(STUDENT / f"{name}.ipynb")
+    text = STUDENT.joinpath(f"{name}.ipynb").read_text(encoding="utf-8")
+    for marker in ("BEGIN SOLUTION", "END SOLUTION", "BEGIN HIDDEN TESTS", "END HIDDEN TESTS"):
+        assert marker not in text
+    code = [c for c in student["cells"] if c["cell_type"] == "code"]
+    assert all(c["outputs"] == [] and c["execution_count"] is None for c in code)
+    # every solution line of the key is gone from the code (the instructions may quote one)
+    prompt = "\n".join(_src(c) for c in code)
+    for line in _solution_lines(source):
+        assert line not in prompt, line
+    # no expected value of this lesson's checks, in any common rounding
+    for exercise, rep in _expected_values_as_text(name[:2]):
+        assert rep not in text, (exercise, rep)
 
 
 def test_unsolved_student_cells_are_tagged_so_nbval_expects_their_error():

@@ -362,7 +362,8 @@ def add_parser(sub):
                     "or autograde submissions with nbgrader in a scratch course directory. "
                     "EXERCISES is the course's exercises/ folder (--exercises DIR); it is not "
                     "part of an installed projlib.")
-    exsub = ex.add_subparsers(dest="action", metavar="ACTION", parser_class=sub._parser_class)
+    # the sub-commands are parsers of the same class as `ex` (argparse's default)
+    exsub = ex.add_subparsers(dest="action", metavar="ACTION")
     exsub.required = True
     rel = exsub.add_parser("release", help="write EXERCISES/student/ from EXERCISES/source/")
     rel.add_argument("names", nargs="*", metavar="NN_topic",
