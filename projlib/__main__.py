@@ -7,6 +7,7 @@ Examples::
     python -m projlib optimum --eps-d 0.5 --zeta -0.3 --gamma 0.6 --model linear
     python -m projlib presets
     python -m projlib exercises release
+    python -m projlib exercises release --exercises /srv/course/exercises --out release
     python -m projlib exercises grade submitted/*/02_drag.ipynb --csv grades.csv
 
 Every error -- a value argparse cannot read, or one projlib rejects (a

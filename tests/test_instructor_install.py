@@ -63,6 +63,18 @@ def test_release_from_an_installed_package_writes_exercises_student_exactly(inst
             f"exercises/student/{p.name} is not what release writes from an install")
 
 
+def test_release_writes_student_next_to_source_without_out(installed, tmp_path):
+    course = tmp_path / "exercises"
+    (course / "source").mkdir(parents=True)
+    key = EXERCISES / "source" / "01_vacuum.ipynb"
+    (course / "source" / key.name).write_bytes(key.read_bytes())
+    proc = _projlib(installed, "exercises", "release", "01_vacuum", "--exercises", str(course))
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.split() == [str(course / "student" / key.name)]
+    assert (course / "student" / key.name).read_bytes() == (
+        EXERCISES / "student" / key.name).read_bytes()
+
+
 @pytest.mark.parametrize("action", [["release"], ["grade", "submitted", "--csv", "grades.csv"]])
 def test_without_exercises_an_installed_package_asks_for_the_option(installed, action):
     proc = _projlib(installed, "exercises", *action)
@@ -82,8 +94,10 @@ def test_a_folder_without_source_is_rejected_by_name(installed):
 def test_find_exercises_takes_the_current_directory_then_the_checkout(installed, tmp_path,
                                                                      monkeypatch):
     from projlib.course import instructor
-    (tmp_path / "exercises" / "source").mkdir(parents=True)
-    monkeypatch.chdir(tmp_path)
+    (tmp_path / "exercises").mkdir()
+    monkeypatch.chdir(tmp_path)          # an exercises/ without source/ is someone else's
+    assert instructor.find_exercises() == EXERCISES      # the checkout this projlib runs from
+    (tmp_path / "exercises" / "source").mkdir()
     assert instructor.find_exercises() == tmp_path / "exercises"
-    monkeypatch.chdir(installed[2])      # no exercises/ here: the checkout of this projlib
+    monkeypatch.chdir(installed[2])      # no exercises/ here: the checkout again
     assert instructor.find_exercises() == EXERCISES

@@ -56,8 +56,8 @@ def _checkout_exercises():
 def find_exercises(path=None):
     """The exercises folder (with ``source/`` and ``student/``).
 
-    ``path`` if given; else ``exercises/`` in the current directory; else the ``exercises/``
-    of the repository an editable install runs from.  Raises ParameterError, naming
+    ``path`` if given; else ``exercises/`` in the current directory when it has ``source/``;
+    else the ``exercises/`` of the repository an editable install runs from.  Raises ParameterError, naming
     ``--exercises``, when there is none (an installed package does not ship the exercises).
     """
     if path is not None:
@@ -67,14 +67,14 @@ def find_exercises(path=None):
                                  f"notebooks, got {path} (no source/ in it)")
         return path
     here = Path.cwd() / "exercises"
-    if here.is_dir():
+    if (here / "source").is_dir():
         return here
     found = _checkout_exercises()
     if found is None:
         raise ParameterError(
             "no exercises folder found: pass --exercises DIR (the course's exercises/ folder, "
-            "with source/ and student/); there is no exercises/ in the current directory and "
-            "projlib is not an editable install of the repository")
+            "with source/ and student/); there is no exercises/source/ in the current directory "
+            "and projlib is not an editable install of the repository")
     return found
 
 
