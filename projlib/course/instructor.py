@@ -12,8 +12,8 @@ needs no nbgrader course of their own:
 
 EXERCISES is the course's ``exercises/`` folder (``source/`` and ``student/``), which is
 not part of the installed package: ``--exercises DIR`` names it; without it,
-:func:`find_exercises` takes ``./exercises`` or the checkout an editable install imports
-projlib from, and otherwise asks for ``--exercises``.
+:func:`find_exercises` takes ``./exercises`` (when it has ``source/``) or the checkout an
+editable install imports projlib from, and otherwise asks for ``--exercises``.
 
 nbgrader is imported only here, and only when a command runs.
 """
@@ -57,8 +57,9 @@ def find_exercises(path=None):
     """The exercises folder (with ``source/`` and ``student/``).
 
     ``path`` if given; else ``exercises/`` in the current directory when it has ``source/``;
-    else the ``exercises/`` of the repository an editable install runs from.  Raises ParameterError, naming
-    ``--exercises``, when there is none (an installed package does not ship the exercises).
+    else the ``exercises/`` of the repository an editable install runs from.  Raises
+    ParameterError, naming ``--exercises``, when there is none (an installed package does
+    not ship the exercises).
     """
     if path is not None:
         path = Path(path)
