@@ -523,8 +523,8 @@ def test_negligible_air_gives_the_vacuum_optimum(model, zeta, gamma):
 @pytest.mark.parametrize("zeta", [-1.0, -1000.0])
 def test_linear_glide_lands_without_visiting_every_turning_time(zeta):
     """LinearAero(1000, 1000) glides down at 45 deg after ~1e-2 time units, while v
-    keeps turning every pi/1000: visiting every turning time would take tens of seconds; the glide
-    is solved directly.  Against an independent Radau run."""
+    keeps turning every pi/1000: visiting every turning time would take tens of seconds,
+    so the glide must be solved without them.  Against an independent Radau run."""
     from scipy.integrate import solve_ivp
 
     a = b = 1000.0
