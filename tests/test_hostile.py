@@ -1,6 +1,7 @@
-"""Hostile inputs (issue 9): every public function answers with finite plain floats
-or raises a projlib error that names the parameter, its value and the allowed range,
-within a time limit, with no warning; one regression test per row of the issue."""
+"""Hostile inputs: every public function answers with finite plain floats or raises a
+projlib error that names the parameter, its value and the allowed range, within a time
+limit, with no warning.  The ``test_row_N_...`` tests group the inputs by kind (row 7:
+stiff integration, row 8: flights that loop, row 14: the series' speed, ...)."""
 import math
 import re
 import signal
@@ -18,7 +19,7 @@ import projlib as pl
 from projlib import formulas, perturbation, runup
 from projlib.errors import ConvergenceError, NoLandingError, ParameterError
 
-LIMIT = 10.0                                    # seconds per call (issue 9, point 4)
+LIMIT = 10.0                                    # seconds per call: an answer or an error by then
 Q = pl.QuadraticAero
 
 # ------------------------------------------------------------- the whole float line
@@ -246,7 +247,7 @@ def test_row_6_landing_at_the_apex_is_the_touch(model):
 def test_row_7_stiff_integration_is_a_convergence_error_not_a_warning():
     from scipy.integrate import ode
 
-    from projlib.core import ode as _quadratic
+    from projlib.core import ode as engine
 
     solver = ode(lambda t, y: [-1e9 * (y[0] - math.cos(t))])
     solver.set_integrator("dop853", nsteps=100000)
@@ -254,7 +255,7 @@ def test_row_7_stiff_integration_is_a_convergence_error_not_a_warning():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         with pytest.raises(ConvergenceError, match="stiff"):
-            _quadratic._checked_integrate(solver, 100.0)
+            engine._checked_integrate(solver, 100.0)   # no public name: the ODE engine's guard
 
 
 def test_row_8_a_search_that_gives_up_is_a_convergence_error():
@@ -264,7 +265,7 @@ def test_row_8_a_search_that_gives_up_is_a_convergence_error():
 
 
 def test_row_8_a_flight_of_95_dips_is_followed_to_its_landing():
-    from projlib.flight.flights import _land
+    from projlib.core.ode import land_ode  # the integrated landing (lift: no closed form)
     eps_d, eps_l, theta, zeta = (0.002182984366671015, 1.271136666241173, 0.8286620868471432,
                                  -0.7744250183760878)
     with time_limit():
@@ -273,12 +274,12 @@ def test_row_8_a_flight_of_95_dips_is_followed_to_its_landing():
     assert x == pytest.approx(309.97, abs=0.01)
     # a count, but safe: every dip bottom is >= 0.0019 above zeta (solve_ivp), far beyond the
     # touch tolerance, so last-bit changes of the steps cannot add or lose one
-    assert _land(Q(eps_d, eps_l), complex(math.cos(theta), math.sin(theta)), zeta).dips == 95
+    assert land_ode(Q(eps_d, eps_l), complex(math.cos(theta), math.sin(theta)), zeta).dips == 95
 
 
 def test_row_8_a_flight_too_long_to_follow_gives_up_without_saying_never():
-    from projlib.flight.flights import _land
-    res = _land(Q(0.002, 1.3), complex(math.cos(0.8), math.sin(0.8)), -0.77, max_steps=1000)
+    from projlib.core.ode import land_ode
+    res = land_ode(Q(0.002, 1.3), complex(math.cos(0.8), math.sin(0.8)), -0.77, max_steps=1000)
     # the budget sets the count, not step-size control: the flight needs ~5300 steps to land
     assert res.status is pl.core.landing.Status.LOOP_LIMIT and res.steps == 1001
     with pytest.raises(pl.errors.TooManyLoopsError, match="gave up.*may still land"):
@@ -428,9 +429,10 @@ def test_row_15_series_outside_its_useful_range_refuses():
 
 
 # ------------------------------------------------- looping flights against DOP853
-def reference_landing(eps_d, eps_l, theta, zeta, t_max=20000.0):
+def reference_landing(eps_d, eps_l, theta, zeta, t_max=20000.0, dips=False):
     """x at the first downward crossing of zeta, or None: the energy q**2/2 + y
-    (which drag only lowers) falls below zeta first, or t_max passes."""
+    (which drag only lowers) falls below zeta first, or t_max passes.  With
+    ``dips``: (x, the number of lowest points above zeta passed before landing)."""
     def rhs(t, s):
         x, y, u, v = s
         q = math.hypot(u, v)
@@ -443,10 +445,17 @@ def reference_landing(eps_d, eps_l, theta, zeta, t_max=20000.0):
     def spent(t, s):
         return 0.5 * (s[2] ** 2 + s[3] ** 2) + s[1] - zeta + 1e-9
     spent.terminal, spent.direction = True, -1
+
+    def lowest(t, s):          # v turns from down to up: a lowest point of the loop
+        return s[3]
+    lowest.direction = 1
     sol = solve_ivp(rhs, (0.0, t_max), [0.0, 0.0, math.cos(theta), math.sin(theta)],
-                    method="DOP853", rtol=1e-12, atol=1e-14, events=(down, spent))
+                    method="DOP853", rtol=1e-12, atol=1e-14, events=(down, spent, lowest))
     events = [k for k, t in enumerate(sol.t_events[0]) if t > 1e-9]
-    return None if not events else sol.y_events[0][events[0]][0]
+    x = None if not events else sol.y_events[0][events[0]][0]
+    if not dips:
+        return x
+    return x, sum(1 for s in sol.y_events[2] if s[1] > zeta)
 
 
 def looping_case(seed):
@@ -456,15 +465,29 @@ def looping_case(seed):
 
 
 def check_looping(seed):
+    """projlib's range of a looping flight is DOP853's, or both say it never lands, or
+    projlib gives up (TooManyLoopsError, saying how far it followed the flight) on a
+    flight that DOP853 does not see land within those loops either."""
     eps_d, eps_l, theta, zeta = looping_case(seed)
     model = Q(eps_d, eps_l)
+    gave_up = None
     with time_limit():
         try:
             x = pl.flight_range(model, theta, zeta)
         except NoLandingError:
             x = None
-        except ConvergenceError:
-            return "gave up"
+        except pl.errors.TooManyLoopsError as exc:
+            gave_up = str(exc)
+    if gave_up is not None:
+        m = re.fullmatch(r"gave up after following (\d+) integration steps \((\d+) loops\) of "
+                         r"the flight without it coming down to zeta = (\S+); it may still "
+                         r"land later", gave_up)
+        assert m and float(m.group(3)) == zeta, (seed, gave_up)
+        followed = int(m.group(2))
+        ref, ref_dips = reference_landing(eps_d, eps_l, theta, zeta, dips=True)
+        # the flight projlib gave up on does not land within the loops it followed
+        assert ref is None or ref_dips >= followed, (seed, followed, ref, ref_dips)
+        return "gave up"
     ref = reference_landing(eps_d, eps_l, theta, zeta)
     if x is None:
         assert ref is None, (seed, eps_d, eps_l, theta, zeta, ref)
@@ -489,7 +512,7 @@ def test_looping_flights_agree_with_an_independent_dop853_large(seed):
 @pytest.mark.parametrize("zeta, gamma", [(0.49, 0.0), (0.4999999, 0.0), (-0.3, 0.6), (0.0, 1000.0)])
 def test_negligible_air_gives_the_vacuum_optimum(model, zeta, gamma):
     """Air below rounding: the vacuum's optimum (Eq. 10 or the run-up cubic), not
-    a search that fails on the hair-thin feasible range near zeta = 1/2 (sweep)."""
+    a search that fails on the hair-thin feasible range near zeta = 1/2."""
     got = pl.optimum_angle(model, zeta, gamma)
     vac = pl.optimum_angle(pl.Vacuum(), zeta, gamma)
     # both take the same closed form: asin(1/sqrt(2 - 2 zeta)) or runup.optimum(gamma, zeta).psi
@@ -500,7 +523,8 @@ def test_negligible_air_gives_the_vacuum_optimum(model, zeta, gamma):
 @pytest.mark.parametrize("zeta", [-1.0, -1000.0])
 def test_linear_glide_lands_without_visiting_every_turning_time(zeta):
     """LinearAero(1000, 1000) glides down at 45 deg after ~1e-2 time units, while v
-    keeps turning every pi/1000 (sweep: over 30 s).  Against an independent Radau run."""
+    keeps turning every pi/1000: visiting every turning time would take tens of seconds,
+    so the glide must be solved without them.  Against an independent Radau run."""
     from scipy.integrate import solve_ivp
 
     a = b = 1000.0

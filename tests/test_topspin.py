@@ -1,6 +1,7 @@
 """Topspin: the quadratic law (Eq. 4) with a downforce, eps_L < 0, against an independent
 integration (scipy's LSODA, not the library's DOP853) and an independent optimum search."""
 import math
+import re
 
 import numpy as np
 import pytest
@@ -57,21 +58,24 @@ def test_a_strong_downforce_with_little_drag_loops_and_is_refused_not_mis_solved
         eps_d, eps_l, zeta):
     # the mirror image of a lifting flight launched backwards: it curls and climbs
     # (LSODA: the first case lands only after many loops, at x = -41, t = 84)
-    for deg in (60.0,):
-        th = math.radians(deg)
-        ref = _reference(eps_d, eps_l, th, zeta)
-        try:
-            r = pl.flight_range(pl.QuadraticAero(eps_d, eps_l), th, zeta)
-        except TooManyLoopsError:
-            continue                        # "gave up after 30 loops; it may still land later"
-        except NoLandingError:
-            assert ref is None
-            continue
+    th = math.radians(60.0)
+    ref = _reference(eps_d, eps_l, th, zeta)
+    try:
+        r = pl.flight_range(pl.QuadraticAero(eps_d, eps_l), th, zeta)
+    except TooManyLoopsError as exc:
+        # refused, and said so; a flight given up lands, if at all, only after many loops
+        # (a flight without loops comes down to zeta = -3 within t = 3)
+        assert re.search(r"gave up after .* \(\d+ loops\).* may still land later", str(exc))
+        assert ref is None or ref[1] > 10.0, ref
+    except NoLandingError:
+        assert ref is None
+    else:
         assert r == pytest.approx(ref[0], rel=1e-8)
 
 
 def test_the_balance_of_drag_and_downforce_is_not_taken_for_no_air():
-    # eps_d + eps_l = 0: the flight feels the air (a closed-form shortcut once summed them)
+    # eps_d + eps_l = 0: the forces do not cancel (drag acts along the velocity, the downforce
+    # across it), so the flight is not the vacuum's and no closed form for no air applies
     th = math.radians(45.0)
     ref = _reference(0.5, -0.5, th, 0.0)
     assert pl.flight_range(pl.QuadraticAero(0.5, -0.5), th) == pytest.approx(ref[0], rel=1e-8)
