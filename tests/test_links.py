@@ -18,7 +18,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 ERRATA = ROOT / "docs" / "errata.md"
-TOPICS = ("01_vacuum", "02_drag", "03_lift", "04_combined", "05_perturbation", "06_runup")
+TOPICS = ("01_vacuum", "02_drag", "03_lift", "04_combined", "05_perturbation", "06_runup",
+          "07_real_sports")
 PLANNED = {ROOT / "notebooks" / "07_real_sports.ipynb"} | {
     ROOT / "exercises" / "student" / f"{t}.ipynb" for t in TOPICS}
 
@@ -34,7 +35,7 @@ def _documents():
     docs = [ROOT / "README.md", ROOT / "notebooks" / "README.md", ERRATA,
             ROOT / "docs" / "architecture.md", ROOT / "exercises" / "README.md"]
     docs += sorted((ROOT / "benchmarks").glob("README.md"))
-    docs += sorted((ROOT / "notebooks").glob("0[1-6]_*.ipynb"))
+    docs += sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
     return [d for d in docs if d.exists()]
 
 

@@ -7,7 +7,7 @@
   altitude, release height and spin (returns the numbers it shows);
 * :func:`sports_explorer` -- the ipywidgets explorer: a sport dropdown and four
   sliders; the picture is a PNG in an ``Image`` (no tooltip on it: that breaks
-  the browser view, DESIGN.md Sec. 5).
+  the browser view in JupyterLab 4 and Voilà).
 
 Physics comes from :mod:`projlib.sports`; this module only draws.
 """
@@ -19,6 +19,7 @@ import numpy as np
 from matplotlib.colors import Normalize
 
 from .. import sports
+from ..paper import runup
 from ..errors import NoLandingError, ProjlibError
 from ..models import QuadraticAero
 from ..optimum import optimum_angle
@@ -27,10 +28,13 @@ from .plotting import LEGEND_SIZE, OKABE_ITO, CourseFigure
 from .widgets import VISUALLY_HIDDEN, SavedView, html, render_png
 
 __all__ = [
+    "MEASURED_HEADER",
     "SPORTS_CONTROLS",
     "SportsExplorer",
     "plot_si_flights",
+    "measured_rows",
     "preset_map",
+    "runup_tradeoff",
     "sports_explorer",
     "update_sports",
 ]
@@ -132,6 +136,70 @@ SPORTS_CONTROLS = (
     ("release_height", "release height (m)", 0.0, 4.0, 0.05, ".2f"),
     ("spin", "spin (rpm, topspin < 0)", -4000.0, 4000.0, 50.0, ".0f"),
 )
+
+
+def runup_tradeoff(shot, angles_deg=None):
+    """Shot-put range against release angle, with a fixed speed and with the speed
+    falling with the angle (Eq. 18), each with its best angle marked (lesson 07).
+
+    Returns the figure and the two best angles in degrees (fixed, traded).
+    """
+    angles = np.linspace(5.0, 58.0, 54) if angles_deg is None else np.asarray(angles_deg, float)
+    w, gamma = shot.projection_speed, shot.gamma
+    fixed = [sports.flight(shot, shot.speed, a, model="vacuum", n=2).range for a in angles]
+    traded = [sports.flight(shot, w * runup.launch_speed(gamma, math.radians(a)), a,
+                            model="vacuum", n=2).range for a in angles]
+    fig = CourseFigure(figsize=(9.0, 3.8))
+    ax = fig.add_subplot()
+    ax.plot(angles, fixed, color=_GREY, lw=1.8, label=f"same speed {shot.speed} m/s at every angle")
+    ax.plot(angles, traded, color=_RED, lw=1.8,
+            label=f"speed falls with angle (Eq. 18, γ = {gamma:g})")
+    best = []
+    for curve in (fixed, traded):
+        i = int(np.argmax(curve))
+        best.append(float(angles[i]))
+        ax.plot(angles[i], curve[i], "o", color="k")
+    ax.axvspan(30, 40, color=OKABE_ITO["sky_blue"], alpha=0.25, label="observed 30–40° (paper)")
+    ax.set_xlabel("release angle (degrees)")
+    ax.set_ylabel("range (m)")
+    ax.set_ylim(14, 23)
+    ax.legend(fontsize=9.5, loc="lower center")
+    ax.set_title(f"Shot put, release height {shot.release_height} m: the trade-off moves the "
+                 f"optimum from {best[0]:.0f}° to {best[1]:.0f}°", fontsize=10)
+    return fig, best
+
+
+_MEASURED_WHAT = {"range": "range", "half_speed_distance": "speed halves after"}
+MEASURED_HEADER = ["flight", "launch", "ε_D / ε_L", "measured", "vacuum", "linearized",
+                   "quadratic law", "quadratic, C_D range"]
+
+
+def _metres(x):
+    return f"{x:.2f} m" if x < 20 else f"{x:.0f} m"
+
+
+def _predicted(r, model):
+    e = r[model]["error_percent"]
+    return "never (speeds up)" if e is None else f"{_metres(r[model]['range'])} ({e:+.1f} %)"
+
+
+def measured_rows():
+    """Rows of lesson 07's table of measured flights against the three models
+    (columns :data:`MEASURED_HEADER`), each quadratic-law prediction also over
+    the preset's plausible drag-coefficient range."""
+    rows = []
+    for m in sports.MEASURED:
+        r = sports.compare_measured(m, drag_coefficients=sports.PRESETS[m.preset].ranges.get(
+            "drag_coefficient", (0.25, 0.45)))
+        lo, hi = r["quadratic_range_cd"]
+        cd_lo, cd_hi = r["drag_coefficients"]
+        spin = f", {m.spin_rpm:.0f} rpm" if m.spin_rpm else ""
+        rows.append([m.name, f"{m.speed:.1f} m/s, {m.angle_deg:g}°{spin}",
+                     f"{r['eps_d']:.3g} / {r['eps_l']:.2f}",
+                     f"{_MEASURED_WHAT[m.kind]} {_metres(m.measured_range)}"]
+                    + [_predicted(r, k) for k in ("vacuum", "linear", "quadratic")]
+                    + [f"{_metres(hi)}–{_metres(lo)} (C_D {cd_hi:g}–{cd_lo:g})"])
+    return rows
 
 
 def _scaled_runup(p, speed):
