@@ -19,10 +19,10 @@ import numpy as np
 from matplotlib.colors import Normalize
 
 from .. import sports
-from ..paper import runup
 from ..errors import NoLandingError, ProjlibError
 from ..models import QuadraticAero
 from ..optimum import optimum_angle
+from ..paper import runup
 from . import curves
 from .plotting import LEGEND_SIZE, OKABE_ITO, CourseFigure
 from .widgets import VISUALLY_HIDDEN, SavedView, html, render_png
