@@ -111,7 +111,7 @@ SOURCES = {
                     "1125-1132.",
 }
 
-#: What was checked of the citations above, and how (issue 10; searched 16 Dec 2026).  Every
+#: What was checked of the citations above, and how.  Every
 #: citation tagged NOT_VERIFIED is one whose numbers come from memory of the source.
 VERIFICATION = {
     "Cohen2015": "verified: S = 28 cm^2, C_D = 0.6, rho = 1.2 kg/m^3, M = 5 g and the title, "
@@ -348,7 +348,7 @@ PRESET_DATA = {
              "wall)."),
 }
 
-#: Measured flights (issue 10, Sec. 4): launch and result as published.
+#: Measured flights: launch and result as published.
 MEASURED_DATA = (
     {"name": "golf drive, PGA Tour average", "preset": "golf ball (driver)",
      "speed": 74.66, "angle_deg": 10.9, "spin_rpm": 2686.0, "release_height": 0.0,
