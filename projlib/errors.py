@@ -7,7 +7,7 @@ method that fails raises :class:`ConvergenceError` with the solver's message.
 """
 
 __all__ = ["ProjlibError", "ParameterError", "NoLandingError", "ConvergenceError",
-           "ZetaAboveApexError", "TooManyLoopsError", "SearchBudgetError"]
+           "ZetaAboveApexError", "TooManyLoopsError", "SearchBudgetError", "ModelError"]
 
 
 class ProjlibError(Exception):
@@ -16,6 +16,12 @@ class ProjlibError(Exception):
 
 class ParameterError(ProjlibError, ValueError):
     """An argument is of the wrong type or outside its allowed range."""
+
+
+class ModelError(ParameterError):
+    """A model breaks the protocol of :class:`projlib.Model`: its ``acceleration``
+    (or ``jacobian``) returned something other than finite real numbers of the
+    expected shape.  The message names the model and what it returned."""
 
 
 class NoLandingError(ProjlibError):

@@ -24,6 +24,7 @@ from scipy.integrate import ode
 from ..errors import ConvergenceError
 from .landing import LEVEL_FLIGHT, REPEATS, Landing, Status, never
 from .limits import ATOL, MAX_FLIGHT_STEPS, RTOL, touch_tolerance
+from .variational import raise_recorded, state_rhs
 
 __all__ = ["land_ode", "samples", "QuadraticFlight"]
 
@@ -37,6 +38,7 @@ def _checked_integrate(solver, t):
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         out = solver.integrate(t)
+    raise_recorded(solver.f)            # a user model returned a bad value
     if not solver.successful():
         said = "; ".join(str(w.message) for w in caught) or "no message"
         raise ConvergenceError(
@@ -155,115 +157,160 @@ def land(flight, zeta, t_end, max_steps, periodic, touch_tol, energy_decays=Fals
     apex below the highest one) are passed on the step's interpolant without
     stopping the integration; the others are located by Newton's method.
     """
-    st = {"apex": (0.0, 0.0, 0.0), "top_y": 0.0, "dips": 0, "steps": 0}
-    res = _follow(flight, zeta, t_end, max_steps, periodic, touch_tol, energy_decays, st)
-    res.steps = st["steps"]
+    follower = _Follower(flight, zeta, t_end, max_steps, periodic, touch_tol, energy_decays)
+    res = follower.run()
+    res.steps = follower.steps
     return res
 
 
-def _follow(flight, zeta, t_end, max_steps, periodic, touch_tol, energy_decays, st):
-    t_a, s_a = 0.0, flight.s0
-    e_margin = 1e-6 * (1.0 + abs(zeta))     # far above the energy's integration error
-    rate_y = lambda s: s[3]
-    rate_v = lambda s: flight.rhs(0.0, s)[3]
+class _Follower:
+    """The state of one flight followed from turning point to turning point:
+    the highest apex so far, the height of the last apex, the dips passed."""
 
-    def passes(t_a, s_a, t_b, s_b, g_a, g_b):
-        """True if the turning point in the step needs no precise location."""
-        if s_a[3] > 0.0:                                        # an apex
-            y, err = _extremum(flight, t_a, s_a, t_b, s_b)
-            if y + err >= st["apex"][2]:
-                return False                                    # may be the highest
-            if g_a > 0.0 and g_b > 0.0:
-                st["top_y"] = max(y, s_a[1], s_b[1])
-                return True
-            if periodic is not None and y + err < zeta - touch_tol:
-                st["top_y"] = y
-                return True
-            return False
-        if periodic:                                            # a lowest point
-            return False
-        if g_a > 0.0 and g_b > 0.0:
-            y, err = _extremum(flight, t_a, s_a, t_b, s_b)
-            if y - err - zeta > touch_tol:
-                if st["top_y"] >= zeta:
-                    st["dips"] += 1
-                return True
-            return False
-        return st["top_y"] < zeta
+    def __init__(self, flight, zeta, t_end, max_steps, periodic, touch_tol, energy_decays):
+        self.flight, self.zeta, self.t_end, self.max_steps = flight, zeta, t_end, max_steps
+        self.periodic, self.touch_tol, self.energy_decays = periodic, touch_tol, energy_decays
+        self.e_margin = 1e-6 * (1.0 + abs(zeta))   # far above the energy's integration error
+        self.apex = (0.0, 0.0, 0.0)                # (t, x, y) of the highest apex
+        self.top_y = 0.0                           # height of the last apex
+        self.dips = 0
+        self.steps = 0
 
-    while True:
-        step = {}
+    def rate_y(self, s):
+        return s[3]
 
-        def stop(t, s, step=step, start=(t_a, s_a)):
-            prev = step.get("cur", start)
-            step["prev"], step["cur"] = prev, (t, s)
-            st["steps"] += 1
-            if st["steps"] > max_steps:
-                step["why"] = "budget"
-                return True
-            v_a, v_b = prev[1][3], s[3]
-            g_a, g_b = prev[1][1] - zeta, s[1] - zeta
-            if g_a > 0.0 >= g_b:
-                step["why"] = "turn"
-                return True
-            if (v_a > 0.0 >= v_b) or (v_a < 0.0 <= v_b):
-                if not passes(prev[0], prev[1], t, s, g_a, g_b):
-                    step["why"] = "turn"
-                    return True
-            if energy_decays and g_b < 0.0:
-                energy = 0.5 * (s[2] * s[2] + s[3] * s[3]) + s[1]
-                if energy < zeta - e_margin and energy <= st["apex"][2]:
-                    step["why"] = "energy"
-                    return True
-            return False
+    def rate_v(self, s):
+        return self.flight.rhs(0.0, s)[3]
 
-        flight.steps(t_a, s_a, t_end, stop)
-        apex, dips = st["apex"], st["dips"]
-        why = step.get("why")
+    def run(self):
+        t_a, s_a = 0.0, self.flight.s0
+        while True:
+            step = {}
+
+            def stop(t, s, step=step, start=(t_a, s_a)):
+                prev = step.get("cur", start)
+                step["prev"], step["cur"] = prev, (t, s)
+                step["why"] = self._why_stop(prev, t, s)
+                return step["why"] is not None
+
+            self.flight.steps(t_a, s_a, self.t_end, stop)
+            ended = self._never(step.get("why"))
+            if ended is not None:
+                return ended
+            (t_a, s_a), (t_b, s_b) = step["prev"], step["cur"]
+            res = self._turn(t_a, s_a, t_b, s_b)
+            if res is not None:
+                return res
+            t_a, s_a = t_b, s_b
+
+    def _why_stop(self, prev, t, s):
+        """Why the integration stops after the accepted step prev -> (t, s), or None."""
+        self.steps += 1
+        if self.steps > self.max_steps:
+            return "budget"
+        v_a, v_b = prev[1][3], s[3]
+        g_a, g_b = prev[1][1] - self.zeta, s[1] - self.zeta
+        if g_a > 0.0 >= g_b:
+            return "turn"
+        if ((v_a > 0.0 >= v_b) or (v_a < 0.0 <= v_b)) and not self._passes(
+                prev[0], prev[1], t, s, g_a, g_b):
+            return "turn"
+        if self.energy_decays and g_b < 0.0:
+            energy = 0.5 * (s[2] * s[2] + s[3] * s[3]) + s[1]
+            if energy < self.zeta - self.e_margin and energy <= self.apex[2]:
+                return "energy"
+        return None
+
+    def _never(self, why):
+        """The Landing of a run that ended without a turning point to look at."""
+        zeta, apex = self.zeta, self.apex
         if why is None:
-            return never(zeta, apex, f" within the time limit t = {t_end!r}")
+            return never(zeta, apex, f" within the time limit t = {self.t_end!r}")
         if why == "budget":
-            return never(zeta, apex, f"gave up after following {max_steps} integration steps "
-                         f"({dips} loops) of the flight without it coming down to zeta = "
-                         f"{zeta!r}; it may still land later", Status.LOOP_LIMIT)
+            return never(zeta, apex, f"gave up after following {self.max_steps} integration "
+                         f"steps ({self.dips} loops) of the flight without it coming down to "
+                         f"zeta = {zeta!r}; it may still land later", Status.LOOP_LIMIT)
         if why == "energy":
             return never(zeta, apex, ": its energy q**2/2 + y has fallen below zeta, and "
                          "drag only lowers it")
-        (t_a, s_a), (t_b, s_b) = step["prev"], step["cur"]
+        return None
+
+    def _passes(self, t_a, s_a, t_b, s_b, g_a, g_b):
+        """True if the turning point in the step needs no precise location."""
+        if s_a[3] > 0.0:
+            return self._passes_apex(t_a, s_a, t_b, s_b, g_a, g_b)
+        if self.periodic:                                       # a lowest point
+            return False
+        if g_a > 0.0 and g_b > 0.0:
+            y, err = _extremum(self.flight, t_a, s_a, t_b, s_b)
+            if y - err - self.zeta > self.touch_tol:
+                if self.top_y >= self.zeta:
+                    self.dips += 1
+                return True
+            return False
+        return self.top_y < self.zeta
+
+    def _passes_apex(self, t_a, s_a, t_b, s_b, g_a, g_b):
+        y, err = _extremum(self.flight, t_a, s_a, t_b, s_b)
+        if y + err >= self.apex[2]:
+            return False                                        # may be the highest
+        if g_a > 0.0 and g_b > 0.0:
+            self.top_y = max(y, s_a[1], s_b[1])
+            return True
+        if self.periodic is not None and y + err < self.zeta - self.touch_tol:
+            self.top_y = y
+            return True
+        return False
+
+    def _turn(self, t_a, s_a, t_b, s_b):
+        """The Landing decided by the step's turning point or crossing, or None."""
         v_a, v_b = s_a[3], s_b[3]
-        g_a, g_b = s_a[1] - zeta, s_b[1] - zeta
-        if v_a > 0.0 >= v_b:                                    # apex in the step
-            if g_a > 0.0 >= g_b:       # over the top and down through zeta
-                t_v = flight.estimate(t_a, s_a, t_b, s_b, 3, 0.0, rate_v)
-                s_v = None
-            else:
-                t_v, s_v = flight.locate(t_a, s_a, t_b, s_b, 3, 0.0, rate_v)
-            y_v = s_v[1] if s_v is not None else max(s_a[1], s_b[1])
-            st["top_y"] = top_y = y_v
-            if y_v > apex[2]:
-                st["apex"] = apex = (t_v, s_v[0] if s_v else s_a[0], y_v)
-            if g_a > 0.0 >= g_b:
-                return _landed(flight, t_a, s_a, t_b, s_b, zeta, apex, dips, rate_y)
-            if y_v - zeta > 0.0 >= g_b:
-                return _landed(flight, t_v, s_v, t_b, s_b, zeta, apex, dips, rate_y)
-            if 0.0 <= zeta - y_v <= touch_tol:                  # the apex touches zeta
-                return _landing(Status.TOUCHED, t_v, s_v, apex, dips, zeta)
-            if top_y < zeta and periodic is None:
-                return never(zeta, apex)
-        elif v_a < 0.0 <= v_b:                                  # lowest point in the step
-            top_y = st["top_y"]
-            t_v, s_v = flight.locate(t_a, s_a, t_b, s_b, 3, 0.0, rate_v)
-            if g_a > 0.0 >= s_v[1] - zeta:                      # crossed on the way down
-                return _landed(flight, t_a, s_a, t_v, s_v, zeta, apex, dips, rate_y)
-            if top_y >= zeta and s_v[1] - zeta <= touch_tol:    # touches zeta
-                return _landing(Status.TOUCHED, t_v, s_v, apex, dips, zeta)
-            if top_y >= zeta:
-                st["dips"] += 1
-            if periodic:
-                return never(zeta, apex, REPEATS)
-        elif g_a > 0.0 >= g_b:
-            return _landed(flight, t_a, s_a, t_b, s_b, zeta, apex, dips, rate_y)
-        t_a, s_a = t_b, s_b
+        if v_a > 0.0 >= v_b:
+            return self._at_apex(t_a, s_a, t_b, s_b)
+        if v_a < 0.0 <= v_b:
+            return self._at_dip(t_a, s_a, t_b, s_b)
+        if s_a[1] - self.zeta > 0.0 >= s_b[1] - self.zeta:
+            return self._landed(t_a, s_a, t_b, s_b)
+        return None
+
+    def _landed(self, t_a, s_a, t_b, s_b):
+        return _landed(self.flight, t_a, s_a, t_b, s_b, self.zeta, self.apex, self.dips,
+                       self.rate_y)
+
+    def _at_apex(self, t_a, s_a, t_b, s_b):
+        zeta = self.zeta
+        crosses = s_a[1] - zeta > 0.0 >= s_b[1] - zeta    # over the top and down through zeta
+        if crosses:
+            t_v = self.flight.estimate(t_a, s_a, t_b, s_b, 3, 0.0, self.rate_v)
+            s_v = None
+        else:
+            t_v, s_v = self.flight.locate(t_a, s_a, t_b, s_b, 3, 0.0, self.rate_v)
+        y_v = s_v[1] if s_v is not None else max(s_a[1], s_b[1])
+        self.top_y = y_v
+        if y_v > self.apex[2]:
+            self.apex = (t_v, s_v[0] if s_v else s_a[0], y_v)
+        if crosses:
+            return self._landed(t_a, s_a, t_b, s_b)
+        if y_v - zeta > 0.0 >= s_b[1] - zeta:
+            return self._landed(t_v, s_v, t_b, s_b)
+        if 0.0 <= zeta - y_v <= self.touch_tol:                # the apex touches zeta
+            return _landing(Status.TOUCHED, t_v, s_v, self.apex, self.dips, zeta)
+        if y_v < zeta and self.periodic is None:
+            return never(zeta, self.apex)
+        return None
+
+    def _at_dip(self, t_a, s_a, t_b, s_b):
+        zeta, top_y = self.zeta, self.top_y
+        t_v, s_v = self.flight.locate(t_a, s_a, t_b, s_b, 3, 0.0, self.rate_v)
+        if s_a[1] - zeta > 0.0 >= s_v[1] - zeta:               # crossed on the way down
+            return self._landed(t_a, s_a, t_v, s_v)
+        if top_y >= zeta and s_v[1] - zeta <= self.touch_tol:  # touches zeta
+            return _landing(Status.TOUCHED, t_v, s_v, self.apex, self.dips, zeta)
+        if top_y >= zeta:
+            self.dips += 1
+        if self.periodic:
+            return never(zeta, self.apex, REPEATS)
+        return None
 
 
 def _extremum(flight, t_a, s_a, t_b, s_b):
@@ -308,7 +355,7 @@ def _landing(status, T, s, apex, dips, zeta):
 
 
 def land_ode(model, w0, zeta, dw0=None, rtol=None, max_steps=None):
-    """Landing of ``model`` integrated from its right-hand side ``model.rhs``.
+    """Landing of ``model`` integrated from its acceleration (projlib.core.variational).
 
     ``dw0`` = dw0/dp adds the variational equations (Jacobian), so that the
     Landing carries dx/dp and dy/dp; ``rtol`` loosens the integration
@@ -318,7 +365,7 @@ def land_ode(model, w0, zeta, dw0=None, rtol=None, max_steps=None):
     s0 = [0.0, 0.0, w0.real, w0.imag]
     if dw0 is not None:
         s0 += [0.0, 0.0, dw0.real, dw0.imag]
-    rhs = model.rhs(dw0 is not None)
+    rhs = state_rhs(model, 0 if dw0 is None else 1, w0)
     a0 = rhs(0.0, s0)
     if w0.imag == 0.0 and a0[2] == 0.0 and a0[3] == 0.0:   # an equilibrium: level flight
         return never(zeta, reason=LEVEL_FLIGHT)
@@ -339,7 +386,7 @@ def samples(model, w0, t):
         return tuple(np.full(len(t), c) for c in (0.0, 0.0, w0.real, w0.imag))
     # the compiled DOP853 stopped exactly at each sample: as accurate as the
     # landing, and several times faster than solve_ivp's Python stepping
-    solver = ode(model.rhs(False))
+    solver = ode(state_rhs(model, 0, w0))
     solver.set_integrator("dop853", rtol=RTOL, atol=ATOL, nsteps=200000)
     s0 = [0.0, 0.0, w0.real, w0.imag]
     solver.set_initial_value(s0, 0.0)

@@ -15,6 +15,7 @@ import numpy as np
 from ..core.limits import MAX_CURVE_STEPS, MAX_FLIGHT_STEPS
 from ..core.validate import check_angle
 from ..errors import NoLandingError, ParameterError, ProjlibError, TooManyLoopsError
+from ..flight import fast_paths as _fast_paths
 from ..flight.flights import _check_model, _check_zeta, _land, flight_range, trajectory
 from ..optimum import optimum_angle
 
@@ -46,7 +47,7 @@ def range_curve(model, thetas, zeta=0.0):
     thetas = np.asarray(thetas, dtype=float)
     _check_model(model)
     zeta = _check_zeta(zeta)
-    exact = model.exact_ranges(thetas, zeta)
+    exact = _fast_paths.exact_ranges(model, thetas, zeta)
     if exact is not None:
         return exact
     out = np.full(thetas.shape, np.nan)

@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from ..core.validate import check_angle, check_real
+from ..models.quadratic import quadratic_acceleration
 
 #: Standard gravity, m/s^2 (CGPM 1901; NIST SP 330, 2019).
 STANDARD_GRAVITY = 9.80665
@@ -89,8 +90,8 @@ def force_to_weight(mass, diameter, coefficient, speed, air_density=SEA_LEVEL_AI
 
 def _quadratic_rhs(state, eps_d, eps_l):
     _, _, u, v = state
-    q = np.hypot(u, v)
-    return np.array([u, v, -eps_d * q * u - eps_l * q * v, -eps_d * q * v + eps_l * q * u - 1.0])
+    ax, ay = quadratic_acceleration(eps_d, eps_l, u, v)      # every grid angle at once
+    return np.array([u, v, ax, ay - 1.0])
 
 
 def paper_method(eps_d=0.0, eps_l=0.0, dt=PAPER_DT, grid=PAPER_GRID, t_max=50.0):

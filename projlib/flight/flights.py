@@ -9,7 +9,7 @@ counts).
 Each model brings its own physics (projlib.models.Model): an exact fast path
 where one exists (vacuum and Eq. 9 in closed form, projlib.flight.linear; quadratic
 drag alone by the hodograph quadrature, projlib.flight.hodograph), otherwise its
-right-hand side integrated by the compiled DOP853 with the landing located on
+acceleration integrated by the compiled DOP853 with the landing located on
 the accepted steps (projlib.core.ode).  Every solver returns one internal
 result, projlib.core.landing.Landing, with a status.
 """
@@ -23,6 +23,7 @@ from ..core.limits import SPEED_MAX, SPEED_MIN, ZETA_MAX, ZETA_MIN
 from ..core.validate import check_angle, check_int, check_real
 from ..errors import ParameterError
 from ..models.base import Model
+from . import fast_paths as _fast_paths
 
 __all__ = ["Trajectory", "trajectory", "flight_range", "flight_time"]
 
@@ -118,7 +119,7 @@ def _land(model, w0, zeta, dw0=None, rtol=None, max_steps=None):
     steps (default MAX_FLIGHT_STEPS).  The model's exact fast path is used
     when it has one, else its right-hand side is integrated.
     """
-    res = model.exact_landing(w0, zeta, dw0)
+    res = _fast_paths.exact_landing(model, w0, zeta, dw0)
     return _ode.land_ode(model, w0, zeta, dw0, rtol, max_steps) if res is None else res
 
 
@@ -222,7 +223,7 @@ def trajectory(model, theta, zeta=0.0, *, speed=1.0, n=201):
     w0 = _launch_velocity(theta, speed)
     info = _landed(model, w0, zeta)
     t = np.linspace(0.0, info.T, n)
-    exact = model.exact_states(w0, t)
+    exact = _fast_paths.exact_states(model, w0, t)
     if exact is None:
         x, y, u, v = _ode.samples(model, w0, t)
     else:
@@ -230,7 +231,7 @@ def trajectory(model, theta, zeta=0.0, *, speed=1.0, n=201):
         x, y, u, v = z.real, z.imag, w.real, w.imag
     x[-1], y[-1], u[-1], v[-1] = info.x, zeta, info.u, info.v
     apex_x, apex_y = info.apex_x, info.apex_y
-    if not model.closed_form and y.max() > apex_y:   # refine a rough apex
+    if not _fast_paths.closed_form(model) and y.max() > apex_y:   # refine a rough apex
         k = int(np.argmax(y))
         apex_x, apex_y = float(x[k]), float(y[k])
     return Trajectory(t=t, x=x, y=y, u=u, v=v, range=float(info.x), flight_time=float(info.T),

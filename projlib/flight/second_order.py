@@ -6,10 +6,8 @@ so one flight gives the range L, dL/dp and d2L/dp2 (p the launch parameter):
     d(u_p, v_p)/dt   = J (u_p, v_p)
     d(u_pp, v_pp)/dt = J (u_pp, v_pp) + H[(u_p, v_p), (u_p, v_p)]
 
-with J the Jacobian and H the Hessian of the acceleration.  For the
-quadratic law (Eq. 4) the acceleration is -eps_d (q u, q v) + eps_l (-q v, q u)
-- (0, 1); along d = (a, b), with r = (u a + v b) / q, the second derivatives
-of q u and q v are  u (|d|^2 - r^2) / q + 2 r a  and  v (|d|^2 - r^2) / q + 2 r b.
+with J the Jacobian and H the Hessian of the acceleration, as
+projlib.core.variational builds them from the model.
 
 At the landing y(T(p), p) = zeta (implicit function theorem, twice):
 
@@ -31,41 +29,11 @@ import numpy as np
 from ..core.landing import Landing, Status
 from ..core.limits import ATOL, RTOL
 from ..core.ode import QuadraticFlight, _checked_integrate
+from ..core.variational import state_rhs
 from ..errors import ConvergenceError
 from . import hodograph as _hodograph
 
-__all__ = ["rhs_quadratic2", "Flight2", "land2", "land_drag2"]
-
-
-def rhs_quadratic2(eps_d, eps_l):
-    """Right-hand side of Eq. 4 with its first- and second-order variational
-    equations: state (x, y, u, v, x_p, y_p, u_p, v_p, x_pp, y_pp, u_pp, v_pp).
-
-    Along d = (a, b) the derivatives of q u and q v are q a + r u and q b + r v
-    (r = (u a + v b) / q); the acceleration's follow as -eps_d (.,.) + eps_l (-., .).
-    """
-    sqrt = math.sqrt
-
-    def rhs(t, s):
-        _, _, u, v, _, _, a, b, _, _, c, d = s if isinstance(s, list) else s.tolist()
-        q = sqrt(u * u + v * v)
-        du = -eps_d * q * u - eps_l * q * v
-        dv = -eps_d * q * v + eps_l * q * u - 1.0
-        if q > 0.0:
-            uq, vq = u / q, v / q
-            r = uq * a + vq * b
-            perp = (a * a + b * b - r * r) / q
-            hu = u * perp + 2.0 * r * a          # second derivative of q u along (a, b)
-            hv = v * perp + 2.0 * r * b          # and of q v
-            qa, qb = q * a + r * u, q * b + r * v
-            rc = uq * c + vq * d
-            qc, qd = q * c + rc * u, q * d + rc * v
-        else:
-            hu = hv = qa = qb = qc = qd = 0.0
-        return [u, v, du, dv, a, b, -eps_d * qa - eps_l * qb, -eps_d * qb + eps_l * qa,
-                c, d, -eps_d * (qc + hu) - eps_l * (qd + hv),
-                -eps_d * (qd + hv) + eps_l * (qc + hu)]
-    return rhs
+__all__ = ["Flight2", "land2", "land_drag2"]
 
 
 class _Flight(QuadraticFlight):
@@ -77,9 +45,8 @@ class _Flight(QuadraticFlight):
     def state_at(self, t_a, s_a, t):
         if t == t_a:
             return list(s_a)
-        integrator = getattr(self._aux, "_integrator", None)
-        if hasattr(integrator, "first_step"):
-            integrator.first_step = abs(t - t_a)      # read when the solver is reset
+        self._aux.set_integrator("dop853", rtol=self.rtol, atol=self.atol, nsteps=200000,
+                                 first_step=abs(t - t_a))
         self._aux.set_initial_value(s_a, t_a)
         return _checked_integrate(self._aux, t).tolist()
 
@@ -97,14 +64,18 @@ class Flight2:
     d2L: float
 
 
-def land2(rhs, w0, dw0, ddw0, zeta, t_end, rtol=RTOL):
-    """The plain landing of the flight from w0 with d2L/dp2: a Flight2, or None.
+def land2(model, w0, dw0, ddw0, zeta, t_end, rtol=RTOL):
+    """The plain landing of the flight of ``model`` from w0 with d2L/dp2: a
+    Flight2, or None (also when the model has no second derivatives).
 
     ``dw0``, ``ddw0`` are the first and second derivatives of the launch
-    velocity w0 (complex) with respect to p; ``rhs`` is from rhs_quadratic2.
+    velocity w0 (complex) with respect to p.
     """
     if w0.imag <= 0.0:
         return None                   # grazing or falling launches: the general solver
+    rhs = state_rhs(model, 2, w0)
+    if rhs is None:
+        return None
     s0 = [0.0, 0.0, w0.real, w0.imag, 0.0, 0.0, dw0.real, dw0.imag,
           0.0, 0.0, ddw0.real, ddw0.imag]
     flight = _Flight(rhs, s0, rtol, ATOL * rtol / RTOL)

@@ -3,6 +3,7 @@
 All quantities are dimensionless (speeds in units of the launch speed, lengths
 in q_i**2/g, times in q_i/g), exactly as in the paper's Eq. 4.
 """
+import math
 
 __all__ = ["Model"]
 
@@ -10,95 +11,85 @@ __all__ = ["Model"]
 class Model:
     """The protocol every aerodynamic model follows (a base class with defaults).
 
-    Required of a new model: :meth:`rhs` and :meth:`time_bound`.  Optional:
-    the exact fast paths :meth:`exact_landing`, :meth:`exact_states`,
-    :meth:`exact_ranges` and :meth:`exact_optimum`, and
-    the facts the optimum search uses (:attr:`lift`, :attr:`conservative`,
-    :attr:`closed_form`, :attr:`no_forces`, :attr:`guess_shift`,
-    :attr:`tight_report`).
-    """
+    A new model subclasses ``Model`` and defines one method,
+    :meth:`acceleration`: the aerodynamic acceleration (ax, ay) at the
+    velocity (u, v), in the paper's units (gravity, (0, -1), is added by the
+    library).  The library builds the equations of motion and their first-
+    and second-order variational equations from it
+    (:mod:`projlib.core.variational`), checks what it returns (two finite
+    real numbers, else :class:`~projlib.errors.ModelError` naming the model)
+    and finds the optimum to 1e-9 rad with it.
 
-    #: True when the flights are exact closed forms (cheap, no integration).
-    closed_form = False
+    Everything else is optional and only makes it faster:
+
+    * :meth:`jacobian` (default: derived, by a complex step when
+      ``acceleration`` accepts complex numbers, e.g. written with arithmetic
+      and ``** 0.5``, else by a Richardson-extrapolated central difference);
+    * :meth:`hessian` (default: none; the optimum search then brackets the
+      root of dL/dtheta instead of taking Newton steps);
+    * the declared facts :attr:`lift` (default ``math.inf``, unknown: the
+      search scans every angle for a global maximum), :attr:`conservative`
+      and :attr:`energy_decays` (default False), and :meth:`time_bound`
+      (default: a generous bound; the step budget MAX_FLIGHT_STEPS bounds
+      the work).
+
+    Safe defaults mean that an undeclared fact costs time, never accuracy.
+
+    Examples
+    --------
+    Drag proportional to q**1.5 (written with ``** 0.5``, so that the
+    Jacobian is an exact complex step):
+
+    >>> import projlib as pl
+    >>> class Drag15(pl.Model):
+    ...     lift = 0.0                      # optional: no lift, a faster search
+    ...     def acceleration(self, u, v):
+    ...         q = (u * u + v * v) ** 0.5
+    ...         return -0.5 * q ** 0.5 * u, -0.5 * q ** 0.5 * v
+    >>> opt = pl.optimum_angle(Drag15())
+    >>> 0.6 < opt.theta < 0.785 and opt.method == "stationary point"
+    True
+    """
 
     @property
     def label(self):
         """A short name with the parameters, for titles and messages."""
         return type(self).__name__
 
-    def exact_ranges(self, thetas, zeta):
-        """Ranges at many launch angles at once from a closed form, NaN where the flight
-        never comes down to zeta; None (the default) when the model has no such form."""
+    def acceleration(self, u, v):
+        """The aerodynamic acceleration (ax, ay) at velocity (u, v), without gravity."""
+        raise NotImplementedError(
+            f"{type(self).__name__} must define acceleration(self, u, v) -> (ax, ay)")
+
+    def jacobian(self, u, v):
+        """((dax/du, dax/dv), (day/du, day/dv)) at (u, v), or None (the default):
+        the library then derives it from :meth:`acceleration`."""
         return None
 
-    def rhs(self, with_sens):
-        """``f(t, s)`` -> ds/dt for the state s = (x, y, u, v), or with
-        ``with_sens`` (x, y, u, v, x_p, y_p, u_p, v_p) including the
-        variational equations d(u_p, v_p)/dt = J (u_p, v_p) (J the Jacobian of
-        the acceleration).  Lists in, lists out (it is called per ODE step)."""
-        raise NotImplementedError
+    def hessian(self, u, v):
+        """((ax_uu, ax_uv, ax_vv), (ay_uu, ay_uv, ay_vv)) at (u, v), or None (the
+        default): the optimum search then uses first derivatives only.  Used
+        only together with :meth:`jacobian`."""
+        return None
+
+    #: Size of the lift (0: one apex per flight, no loops, a smooth range);
+    #: ``math.inf`` when unknown (the default): the search is then global.
+    lift = math.inf
+
+    #: True when nothing but lift acts besides gravity (no drag): the height
+    #: then moves periodically and a looping flight's dips repeat.
+    conservative = False
+
+    #: True when the energy q**2/2 + y never grows (lift does no work, drag
+    #: only takes energy): a flight whose energy is below zeta cannot reach
+    #: zeta again, which proves that it never lands.
+    energy_decays = False
 
     def time_bound(self, zeta):
         """A time by which every flight that lands at ``zeta`` has landed."""
-        raise NotImplementedError
+        return 1e4 * (1.0 + abs(zeta))
 
-    def landing_second_order(self, w0, dw0, ddw0, zeta, rtol):
-        """The landing with d2L/dp2 and d2T/dp2 (a ``_second_order.Flight2``) for
-        Newton steps of the optimum search, ``dw0``, ``ddw0`` the derivatives of
-        the launch velocity in p; None (the default) when the model has no such
-        path or the flight is not a plain landing (the search then brackets)."""
-        return None
-
-    @property
-    def lift(self):
-        """Size of the lift (0: one apex per flight, no loops, a smooth range)."""
-        return 0.0
-
-    @property
-    def conservative(self):
-        """True when nothing but lift acts besides gravity (no drag): the height
-        then moves periodically and a looping flight's dips repeat."""
-        return False
-
-    @property
-    def no_forces(self):
-        """True when only gravity acts: the optimum is Eq. 10 in closed form."""
-        return False
-
-    @property
-    def energy_decays(self):
-        """True when the energy q**2/2 + y never grows (lift does no work, drag
-        only takes energy): a flight whose energy is below zeta cannot reach
-        zeta again, which proves that it never lands."""
-        return False
-
-    @property
-    def guess_shift(self):
-        """First-order lowering of the optimum angle below vacuum's (rad): the
-        optimum search starts there."""
-        return 0.0
-
-    @property
-    def tight_report(self):
-        """True when the optimum search's loose flights (SEARCH_RTOL) must be
-        recomputed at full tolerance for the reported range."""
-        return False
-
-    def exact_landing(self, w0, zeta, dw0=None):
-        """A Landing from an exact fast path, or None to integrate :meth:`rhs`."""
-        return None
-
-    def exact_states(self, w0, t):
-        """(z, w) complex arrays at the times t from a closed form, or None."""
-        return None
-
-    def negligible_air(self, zeta, gamma):
-        """True when the air changes every flight of launch speed <= 1 + gamma down
-        to zeta by less than rounding (1e-17 relative): the vacuum's optimum holds."""
-        return False
-
-    def exact_optimum(self, zeta, gamma, guess):
-        """A verified stationary maximum of the range from a closed-form fast path:
-        (launch parameter p, its Landing, flights computed), or None (the default)
-        for the general search.  ``guess()`` returns the search's own first guess of p."""
+    def _jets(self):
+        """Fused (acceleration, jet1, jet2) of a built-in model (see
+        projlib.core.variational), or None: the library builds them."""
         return None

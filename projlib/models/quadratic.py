@@ -4,55 +4,33 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.landing import Landing, Status
 from ..core.limits import MAX_COEFFICIENT, MAX_DOWNFORCE
 from ..core.validate import check_real
-from ..flight import hodograph as _hodograph
-from ..flight import linear as _linear
-from ..flight import second_order as _second_order
 from .base import Model
 
-__all__ = ["QuadraticAero"]
+__all__ = ["QuadraticAero", "quadratic_acceleration"]
 
 
-def _rhs_quadratic(eps_d, eps_l, with_sens, wind=0.0):
-    """Right-hand side of Eq. 4 on the air-relative velocity (u - wind, v), and
-    of its variational equations if asked.
+def _quadratic_jets(eps_d, eps_l, wind=0.0, sqrt=math.sqrt):
+    """The force law of Eq. 4 on the air-relative velocity (r, v) = (u - wind, v),
 
-    State (x, y, u, v) or (x, y, u, v, x_p, y_p, u_p, v_p) with ``_p`` the
-    derivative with respect to a launch parameter p.
+        a = -eps_d q (r, v) + eps_l q (-v, r),   q = |(r, v)|,
+
+    as the acceleration and its jets (see projlib.core.variational): the
+    directional derivatives J (a, b) and J (c, d) + H[(a, b), (a, b)].  Along
+    d = (a, b), with s = (r a + v b) / q, the derivatives of q r and q v are
+    q a + s r and q b + s v, their second derivatives r (|d|^2 - s^2) / q + 2 s a
+    and v (|d|^2 - s^2) / q + 2 s b; the acceleration's follow as
+    -eps_d (.,.) + eps_l (-., .).
     """
-    def rhs(t, s):
-        if not isinstance(s, list):
-            s = s.tolist()
-        u, v = s[2], s[3]
-        q = math.sqrt(u * u + v * v)
-        du = -eps_d * q * u - eps_l * q * v
-        dv = -eps_d * q * v + eps_l * q * u - 1.0
-        if not with_sens:
-            return [u, v, du, dv]
-        us, vs = s[6], s[7]
-        if q > 0.0:
-            uu, uv, vv = u * u / q, u * v / q, v * v / q
-        else:
-            uu = uv = vv = 0.0
-        a11 = -eps_d * (q + uu) - eps_l * uv
-        a12 = -eps_d * uv - eps_l * (q + vv)
-        a21 = -eps_d * uv + eps_l * (q + uu)
-        a22 = -eps_d * (q + vv) + eps_l * uv
-        return [u, v, du, dv, us, vs, a11 * us + a12 * vs, a21 * us + a22 * vs]
+    def acc(u, v):
+        r = u - wind
+        q = sqrt(r * r + v * v)
+        return -eps_d * q * r - eps_l * q * v, -eps_d * q * v + eps_l * q * r
 
-    def rhs_wind(t, s):
-        if not isinstance(s, list):
-            s = s.tolist()
-        u, v = s[2], s[3]
-        r = u - wind                      # the air-relative velocity is (r, v)
-        q = math.sqrt(r * r + v * v)
-        du = -eps_d * q * r - eps_l * q * v
-        dv = -eps_d * q * v + eps_l * q * r - 1.0
-        if not with_sens:
-            return [u, v, du, dv]
-        us, vs = s[6], s[7]
+    def jet1(u, v, a, b):
+        r = u - wind
+        q = sqrt(r * r + v * v)
         if q > 0.0:
             uu, uv, vv = r * r / q, r * v / q, v * v / q
         else:
@@ -61,8 +39,47 @@ def _rhs_quadratic(eps_d, eps_l, with_sens, wind=0.0):
         a12 = -eps_d * uv - eps_l * (q + vv)
         a21 = -eps_d * uv + eps_l * (q + uu)
         a22 = -eps_d * (q + vv) + eps_l * uv
-        return [u, v, du, dv, us, vs, a11 * us + a12 * vs, a21 * us + a22 * vs]
-    return rhs if wind == 0.0 else rhs_wind
+        return (-eps_d * q * r - eps_l * q * v, -eps_d * q * v + eps_l * q * r,
+                a11 * a + a12 * b, a21 * a + a22 * b)
+
+    def jet2(u, v, a, b, c, d):
+        r = u - wind
+        q = sqrt(r * r + v * v)
+        if q > 0.0:
+            uq, vq = r / q, v / q
+            s = uq * a + vq * b
+            perp = (a * a + b * b - s * s) / q
+            hu = r * perp + 2.0 * s * a          # second derivative of q r along (a, b)
+            hv = v * perp + 2.0 * s * b          # and of q v
+            qa, qb = q * a + s * r, q * b + s * v
+            sc = uq * c + vq * d
+            qc, qd = q * c + sc * r, q * d + sc * v
+        else:
+            hu = hv = qa = qb = qc = qd = 0.0
+        return (-eps_d * q * r - eps_l * q * v, -eps_d * q * v + eps_l * q * r,
+                -eps_d * qa - eps_l * qb, -eps_d * qb + eps_l * qa,
+                -eps_d * (qc + hu) - eps_l * (qd + hv), -eps_d * (qd + hv) + eps_l * (qc + hu))
+    return acc, jet1, jet2
+
+
+def quadratic_acceleration(eps_d, eps_l, u, v, wind=0.0):
+    """The acceleration of Eq. 4 (without gravity) on floats, complex numbers or
+    numpy arrays of (u, v) alike (e.g. many launch angles at once)."""
+    return _quadratic_jets(eps_d, eps_l, wind, np.sqrt)[0](u, v)
+
+
+def _quadratic_jacobian(eps_d, eps_l, u, v, wind=0.0):
+    jet1 = _quadratic_jets(eps_d, eps_l, wind)[1]
+    (_, _, a11, a21), (_, _, a12, a22) = jet1(u, v, 1.0, 0.0), jet1(u, v, 0.0, 1.0)
+    return (a11, a12), (a21, a22)
+
+
+def _quadratic_hessian(eps_d, eps_l, u, v, wind=0.0):
+    """Second derivatives from the jets: H[e, e] along e = (1, 0), (0, 1), (1, 1)."""
+    jet2 = _quadratic_jets(eps_d, eps_l, wind)[2]
+    (*_, xuu, yuu), (*_, xvv, yvv) = jet2(u, v, 1.0, 0.0, 0.0, 0.0), jet2(u, v, 0.0, 1.0, 0.0, 0.0)
+    *_, xs, ys = jet2(u, v, 1.0, 1.0, 0.0, 0.0)
+    return (xuu, 0.5 * (xs - xuu - xvv), xvv), (yuu, 0.5 * (ys - yuu - yvv), yvv)
 
 
 def _quadratic_time_bound(eps_d, eps_l, zeta):
@@ -79,40 +96,13 @@ def _quadratic_time_bound(eps_d, eps_l, zeta):
     return base + 20.0 * (1.0 + abs(zeta)) / sink
 
 
-#: Relative effect of the air below which a closed form is exact to rounding.
-_NEGLIGIBLE = 1e-17
-
-
-def _negligible_air_landing(eps_d, eps_l, w0, zeta, dw0=None):
-    """A closed-form landing where the air's effect is below rounding, else None.
-
-    Slow launches (every force per weight, eps q**2, below rounding) fly as in
-    vacuum; flat launches at zeta = 0 (tiny v0) keep u = |w0| and feel the
-    constant net vertical force eps_l |w0|**2 - 1, so T = 2 v0/(1 - eps_l |w0|**2):
-    the limits range -> 2 theta/(1 - eps_l) and -> speed**2 sin(2 theta) of
-    Eq. 4.  The neglected terms are O(eps |w0| T) and O((v0/|w0|)**2) relative.
-    """
-    eps = eps_d + abs(eps_l)
-    speed, v0 = abs(w0), w0.imag
-    descent = _linear._descent(v0, zeta)
-    if descent is not None and eps * (speed + v0 + descent) ** 2 <= _NEGLIGIBLE:
-        return _linear.land_vacuum(w0, zeta, dw0)
-    if dw0 is None and zeta == 0.0 and 0.0 < v0 <= 3e-9 * speed:
-        net = 1.0 - eps_l * speed * speed          # downward force per unit weight
-        if net >= 1e-3:
-            T = 2.0 * v0 / net
-            if eps * speed * T <= _NEGLIGIBLE and eps_d * speed * v0 <= _NEGLIGIBLE * net:
-                return Landing(Status.LANDED, T, w0.real * T, w0.real, -v0, T / 2,
-                               w0.real * T / 2, v0 * v0 / (2.0 * net), zeta=zeta)
-    return None
-
-
 @dataclass(frozen=True)
 class QuadraticAero(Model):
     """Drag and lift proportional to the speed squared, Eq. 4 of the paper.
 
     du/dt = -eps_d q u - eps_l q v,  dv/dt = -eps_d q v + eps_l q u - 1.
-    Integrated numerically (drag alone: the hodograph quadrature, no ODE).
+    The force law is written here once (``_quadratic_jets``); the solvers
+    integrate it (drag alone: the hodograph quadrature of projlib.flight, no ODE).
 
     Parameters
     ----------
@@ -140,28 +130,20 @@ class QuadraticAero(Model):
     def label(self):
         return f"quadratic law (ε_D = {self.eps_d:g}, ε_L = {self.eps_l:g})"
 
-    def rhs(self, with_sens):
-        return _rhs_quadratic(self.eps_d, self.eps_l, with_sens)
+    def acceleration(self, u, v):
+        return quadratic_acceleration(self.eps_d, self.eps_l, u, v)
+
+    def jacobian(self, u, v):
+        return _quadratic_jacobian(self.eps_d, self.eps_l, u, v)
+
+    def hessian(self, u, v):
+        return _quadratic_hessian(self.eps_d, self.eps_l, u, v)
+
+    def _jets(self):
+        return _quadratic_jets(self.eps_d, self.eps_l)
 
     def time_bound(self, zeta):
         return _quadratic_time_bound(self.eps_d, self.eps_l, zeta)
-
-    def negligible_air(self, zeta, gamma):
-        s = 1.0 + gamma                 # as in _negligible_air_landing: eps (s + v0 + descent)^2
-        return ((self.eps_d + abs(self.eps_l)) * (2.0 * s + math.sqrt(s * s + 2.0 * abs(zeta))) ** 2
-                <= _NEGLIGIBLE)
-
-    def landing_second_order(self, w0, dw0, ddw0, zeta, rtol):
-        if self.eps_l != 0.0:                       # lift or downforce: integrated
-            return _second_order.land2(_second_order.rhs_quadratic2(self.eps_d, self.eps_l),
-                                       w0, dw0, ddw0, zeta, self.time_bound(zeta), rtol)
-        if self.eps_d > 0.0 and w0.real > 1e-3 * abs(w0):
-            try:                       # as in exact_landing: the hodograph may overflow
-                with np.errstate(over="raise", divide="raise", invalid="raise"):
-                    return _second_order.land_drag2(self.eps_d, w0, dw0, ddw0, zeta)
-            except (FloatingPointError, ZeroDivisionError, OverflowError):
-                return None
-        return None
 
     @property
     def lift(self):
@@ -171,29 +153,5 @@ class QuadraticAero(Model):
     def conservative(self):
         return self.eps_d == 0.0
 
-    @property
-    def energy_decays(self):
-        return True          # d(q**2/2 + y)/dt = -eps_d q**3 (Eq. 4)
-
-    @property
-    def guess_shift(self):
-        return 0.105 * self.eps_d / (1.0 + self.eps_d) + 0.36 * self.eps_l
-
-    @property
-    def tight_report(self):
-        return self.eps_l != 0.0
-
-    def exact_landing(self, w0, zeta, dw0=None):
-        closed = _negligible_air_landing(self.eps_d, self.eps_l, w0, zeta, dw0)
-        if closed is not None:
-            return closed
-        if self.eps_l == 0.0 and self.eps_d > 0.0 and w0.real > 1e-3 * abs(w0):
-            try:
-                # strong drag and a deep landing send the landing slope v/u to
-                # -inf (u decays exponentially): the hodograph's variable
-                # overflows, and the flight is integrated in time instead
-                with np.errstate(over="raise", divide="raise", invalid="raise"):
-                    return _hodograph.land_drag_only(self.eps_d, w0, zeta, dw0)
-            except (FloatingPointError, ZeroDivisionError, OverflowError):
-                return None
-        return None
+    #: d(q**2/2 + y)/dt = -eps_d q**3 (Eq. 4)
+    energy_decays = True

@@ -4,7 +4,8 @@ from dataclasses import dataclass
 from ..core.limits import MAX_COEFFICIENT
 from ..core.validate import check_real
 from .base import Model
-from .quadratic import QuadraticAero, _quadratic_time_bound, _rhs_quadratic
+from .quadratic import (QuadraticAero, _quadratic_jacobian, _quadratic_jets,
+                        _quadratic_time_bound, quadratic_acceleration)
 
 __all__ = ["Wind", "MAX_WIND"]
 
@@ -61,8 +62,17 @@ class Wind(Model):
         """The same ball without wind, a QuadraticAero."""
         return QuadraticAero(self.eps_d, self.eps_l)
 
-    def rhs(self, with_sens):
-        return _rhs_quadratic(self.eps_d, self.eps_l, with_sens, self.wind)
+    def acceleration(self, u, v):
+        return quadratic_acceleration(self.eps_d, self.eps_l, u, v, self.wind)
+
+    def jacobian(self, u, v):
+        return _quadratic_jacobian(self.eps_d, self.eps_l, u, v, self.wind)
+
+    def _jets(self):
+        # no second derivatives: the optimum search brackets (fast paths of the
+        # calm case, wind = 0, are those of QuadraticAero)
+        acc, jet1, _ = _quadratic_jets(self.eps_d, self.eps_l, self.wind)
+        return acc, jet1, None
 
     def time_bound(self, zeta):
         # the height moves as without wind at the air-relative launch speed <= 1 + |wind|
@@ -75,20 +85,3 @@ class Wind(Model):
     @property
     def conservative(self):
         return self.eps_d == 0.0
-
-    @property
-    def guess_shift(self):
-        return self.calm.guess_shift
-
-    @property
-    def tight_report(self):
-        return self.eps_l > 0.0 or self.wind != 0.0
-
-    def exact_landing(self, w0, zeta, dw0=None):
-        return self.calm.exact_landing(w0, zeta, dw0) if self.wind == 0.0 else None
-
-    def landing_second_order(self, w0, dw0, ddw0, zeta, rtol):
-        if self.wind != 0.0:
-            return None               # no second-order equations with wind yet: bracketing
-        return self.calm.landing_second_order(w0, dw0, ddw0, zeta, rtol)
-

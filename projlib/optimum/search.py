@@ -39,6 +39,7 @@ from ..errors import (
     SearchBudgetError,
     ZetaAboveApexError,
 )
+from ..flight import fast_paths as _fast_paths
 from ..flight.flights import _check_model, _land
 from ..paper import runup as _runup
 
@@ -246,13 +247,13 @@ def _initial_guess(model, zeta, gamma):
     if gamma > 0.0:
         # the exact vacuum run-up optimum (Eqs. 19-20), lowered as without run-up
         try:
-            p = _runup.optimum(gamma, zeta).psi - model.guess_shift
+            p = _runup.optimum(gamma, zeta).psi - _fast_paths.guess_shift(model)
         except ProjlibError:          # no vacuum optimum (a landing above its reach)
             c = math.sqrt(max(1.0 - 2.0 * zeta, 0.0) / (2.0 - 2.0 * zeta))
             p = math.acos(min(1.0, c)) + 0.4 * math.atan(gamma)
         return min(max(p, 0.05), HALF_PI - 0.05)
     p = math.asin(1.0 / math.sqrt(2.0 - 2.0 * zeta))
-    p -= model.guess_shift
+    p -= _fast_paths.guess_shift(model)
     return min(max(p, 0.02), HALF_PI - 0.02)
 
 
@@ -277,7 +278,7 @@ def _feasible_low(prob):
 
 def _solve_stationary(prob, a, b):
     """Root of dL/dp in [a, b] where the slope goes from + to -, or the error."""
-    costly = not prob.model.closed_form
+    costly = not _fast_paths.closed_form(prob.model)
     p = _secant_root(prob.slope, a, b, _XTOL if costly else 1e-15, early=costly)
     if isinstance(p, tuple):          # a launch met on the way never lands
         return NoLandingError(
@@ -540,14 +541,14 @@ def optimum_angle(model, zeta=0.0, gamma=0.0, *, guess=None):
     if guess is not None:
         guess = check_real("guess", guess, 0.0, HALF_PI)
     prob = _Problem(model, zeta, gamma)
-    if model.no_forces and gamma == 0.0:
+    if _fast_paths.no_forces(model) and gamma == 0.0:
         p = math.asin(1.0 / math.sqrt(2.0 - 2.0 * zeta))
         return _raise_or_return(_result(prob, p, Method.CLOSED_FORM))
-    if model.negligible_air(zeta, gamma):       # the vacuum's optimum, to rounding
+    if _fast_paths.negligible_air(model, zeta, gamma):       # the vacuum's optimum, to rounding
         p = (math.asin(1.0 / math.sqrt(2.0 - 2.0 * zeta)) if gamma == 0.0
              else _runup.optimum(gamma, zeta).psi)
         return _raise_or_return(_result(prob, p, Method.STATIONARY))
-    fast = model.exact_optimum(zeta, gamma, lambda: _initial_guess(model, zeta, gamma)
+    fast = _fast_paths.exact_optimum(model, zeta, gamma, lambda: _initial_guess(model, zeta, gamma)
                                if guess is None else guess)
     if fast is not None:            # a closed form's own verified maximum
         p, prob._cache[p], prob.evaluations = fast
@@ -673,8 +674,8 @@ def _newton_search(prob, hi, p, warm=False):
         final = predicted <= _NEWTON_FINAL
         w0, dw0 = prob.velocity(p)
         prob.evaluations += 1
-        fl = prob.model.landing_second_order(w0, dw0, prob.gamma - w0, prob.zeta,
-                                             RTOL if final else _NEWTON_LOOSE_RTOL)
+        fl = _fast_paths.landing_second_order(prob.model, w0, dw0, prob.gamma - w0, prob.zeta,
+                                              RTOL if final else _NEWTON_LOOSE_RTOL)
         if fl is None or not fl.d2L < 0.0:
             return None
         h = -fl.dL / fl.d2L
@@ -801,7 +802,7 @@ def _result(prob, p, method):
             "point, edge or boundary explains its maximum there")
     w0, dw0 = prob.velocity(p)
     res = None
-    if prob.model.tight_report and not method.edge:
+    if _fast_paths.tight_report(prob.model) and not method.edge:
         # the search ran at SEARCH_RTOL: the reported flight is computed at RTOL
         res = _land(prob.model, w0, prob.zeta, dw0)
         if res.lands:

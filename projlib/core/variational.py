@@ -1,0 +1,259 @@
+"""The equations of motion and their variational equations, built from a model.
+
+This is the library's one copy of the structure of Eq. 4: for a model with
+aerodynamic acceleration a(u, v) (gravity, (0, -1), added here)
+
+    x' = u,  y' = v,  (u', v') = a(u, v) + (0, -1),
+
+and for the derivatives of the state in a launch parameter p
+
+    d(u_p, v_p)/dt   = J (u_p, v_p),
+    d(u_pp, v_pp)/dt = J (u_pp, v_pp) + H[(u_p, v_p), (u_p, v_p)],
+
+with J the Jacobian and H the second derivatives of a.  :func:`state_rhs`
+returns the right-hand side for the state (order 0: 4 components), with the
+first-order sensitivities (order 1: 8) or also the second-order ones
+(order 2: 12), in the ``f(t, s)`` form of ``scipy.integrate.ode``.
+
+The right-hand sides are assembled from a model's *jets*: functions
+``jet1(u, v, a, b) -> (ax, ay, J(a, b))`` and
+``jet2(u, v, a, b, c, d) -> (ax, ay, J(a, b), J(c, d) + H[(a, b), (a, b)])``
+(directional derivatives, as forward-mode differentiation gives them).  A
+model's analytic ``jacobian`` (and ``hessian``) give them directly; without a
+jacobian the directional derivative is a complex step,
+Im a(u + i h a, v + i h b) / h with h |(a, b)| = 1e-30 (exact to rounding),
+when ``acceleration`` accepts complex numbers and the step agrees with a
+central difference at the launch; else a Richardson-extrapolated central
+difference (error ~1e-11 relative).  The built-in models hand over fused jets
+(``Model._jets``) that compute the same quantities in one call.
+
+A user model's output is checked at every call: two finite real numbers (a
+jacobian: a 2 x 2 of them); otherwise the integration stops and
+:class:`~projlib.errors.ModelError` names the model and what it returned.
+"""
+import cmath
+import math
+
+from ..errors import ModelError
+
+__all__ = ["state_rhs", "check_model_at", "model_error"]
+
+#: Complex step, relative to the direction's size (any h below ~1e-20 gives
+#: the derivative to rounding; 1e-30 leaves room for large directions).
+_COMPLEX_STEP = 1e-30
+#: Central-difference step of the fallback, relative to 1 + |(u, v)|.
+_FD_STEP = 2e-3
+#: Largest relative disagreement between the complex step and a central
+#: difference for the complex step to be trusted (abs() or a branch on the
+#: real part would break it silently).
+_COMPLEX_AGREEMENT = 1e-6
+
+
+def _describe(model):
+    label = getattr(model, "label", None)
+    return f"{type(model).__name__} model {label!r}" if label != type(model).__name__ \
+        else f"model {model!r}"
+
+
+def model_error(model, member, got, expected):
+    """The ModelError for a model whose ``member`` returned ``got``."""
+    return ModelError(f"{_describe(model)}: {member}(u, v) must return {expected}, "
+                      f"got {got!r}")
+
+
+def _pair(model, member, out, complex_ok=False):
+    """``out`` as two numbers, or the ModelError: finite, real unless ``complex_ok``."""
+    try:
+        ax, ay = out
+    except (TypeError, ValueError):
+        return model_error(model, member, out, "two numbers (ax, ay), the aerodynamic "
+                           "acceleration without gravity")
+    try:
+        finite = cmath.isfinite(ax) and cmath.isfinite(ay)
+        real = complex_ok or (complex(ax).imag == 0.0 and complex(ay).imag == 0.0)
+    except TypeError:
+        finite = real = False
+    if not (finite and real):
+        return model_error(model, member, out, "two finite real numbers (ax, ay)")
+    return ax, ay
+
+
+class _Checked:
+    """A user model's acceleration, checked at every call.
+
+    A bad value cannot be raised from inside the compiled integrator (it
+    would go on calling); it is recorded in ``error``, NaN is returned (the
+    integrator then stops at once) and the integration raises it
+    (:func:`raise_recorded`).
+    """
+
+    def __init__(self, model):
+        self.model, self.acc, self.error = model, model.acceleration, None
+
+    def __call__(self, u, v, complex_ok=False):
+        out = _pair(self.model, "acceleration", self.acc(u, v), complex_ok)
+        if isinstance(out, ModelError):
+            self.error = self.error or out
+            return math.nan, math.nan
+        return out
+
+
+def raise_recorded(rhs):
+    """Raise the ModelError a checked right-hand side recorded, if any."""
+    checked = getattr(rhs, "checked", None)
+    if checked is not None and checked.error is not None:
+        raise checked.error
+
+
+def check_model_at(model, u, v):
+    """Call a user model's members once at (u, v): ModelError naming it if they
+    do not return what the protocol asks."""
+    out = _pair(model, "acceleration", model.acceleration(u, v))
+    if isinstance(out, ModelError):
+        raise out
+    jac = model.jacobian(u, v)
+    if jac is not None:                      # None: not given, derived by the library
+        rows = _pair(model, "jacobian", jac, complex_ok=True)
+        if isinstance(rows, ModelError):
+            raise rows
+        for row in rows:
+            checked = _pair(model, "jacobian", row)
+            if isinstance(checked, ModelError):
+                raise model_error(model, "jacobian", jac, "a 2 x 2 of finite real numbers "
+                                  "((dax/du, dax/dv), (day/du, day/dv))")
+
+
+# --------------------------------------------------------------------------
+# jets of a user model
+def _jet_from_jacobian(acc, jac):
+    def jet1(u, v, a, b):
+        ax, ay = acc(u, v)
+        (j11, j12), (j21, j22) = jac(u, v)
+        return ax, ay, j11 * a + j12 * b, j21 * a + j22 * b
+    return jet1
+
+
+def _jet_complex_step(acc):
+    def jet1(u, v, a, b):
+        n = abs(a) + abs(b)
+        if n == 0.0:
+            ax, ay = acc(u, v)
+            return ax, ay, 0.0, 0.0
+        h = _COMPLEX_STEP / n
+        cx, cy = acc(complex(u, h * a), complex(v, h * b), complex_ok=True)
+        cx, cy = complex(cx), complex(cy)
+        return cx.real, cy.real, cx.imag / h, cy.imag / h
+    return jet1
+
+
+def _jet_central(acc):
+    def jet1(u, v, a, b):
+        ax, ay = acc(u, v)
+        n = math.hypot(a, b)
+        if n == 0.0:
+            return ax, ay, 0.0, 0.0
+        h = _FD_STEP * (1.0 + math.hypot(u, v))
+        ea, eb = a / n, b / n
+
+        def diff(k):
+            px, py = acc(u + k * ea, v + k * eb)
+            mx, my = acc(u - k * ea, v - k * eb)
+            return (px - mx) / (2.0 * k), (py - my) / (2.0 * k)
+        d1x, d1y = diff(h)
+        d2x, d2y = diff(0.5 * h)
+        return (ax, ay, n * (4.0 * d2x - d1x) / 3.0, n * (4.0 * d2y - d1y) / 3.0)
+    return jet1
+
+
+def _complex_step_works(model, acc, u, v):
+    """True if the complex step of ``acc`` agrees with a central difference at (u, v)."""
+    try:
+        cs = _jet_complex_step(acc)
+        fd = _jet_central(acc)
+        for a, b in ((1.0, 0.0), (0.0, 1.0)):
+            _, _, jx, jy = cs(u, v, a, b)
+            _, _, fx, fy = fd(u, v, a, b)
+            scale = 1.0 + abs(fx) + abs(fy)
+            if not abs(jx - fx) + abs(jy - fy) <= _COMPLEX_AGREEMENT * scale:
+                return False
+    except (TypeError, ValueError, ArithmeticError):
+        return False
+    finally:
+        acc.error = None                     # a refused complex input is no error
+    return True
+
+
+def _user_jet1(model, acc, u0, v0):
+    if model.jacobian(u0, v0) is not None:
+        return _jet_from_jacobian(acc, model.jacobian)
+    if _complex_step_works(model, acc, u0, v0):
+        return _jet_complex_step(acc)
+    return _jet_central(acc)
+
+
+def _user_jet2(model, acc, jet1):
+    hess = model.hessian
+
+    def jet2(u, v, a, b, c, d):
+        ax, ay, jx, jy = jet1(u, v, a, b)
+        _, _, kx, ky = jet1(u, v, c, d)
+        (xuu, xuv, xvv), (yuu, yuv, yvv) = hess(u, v)
+        return (ax, ay, jx, jy, kx + (xuu * a + 2.0 * xuv * b) * a + xvv * b * b,
+                ky + (yuu * a + 2.0 * yuv * b) * a + yvv * b * b)
+    return jet2
+
+
+# --------------------------------------------------------------------------
+def _rhs0(acc):
+    def rhs(t, s):
+        if not isinstance(s, list):
+            s = s.tolist()
+        u, v = s[2], s[3]
+        ax, ay = acc(u, v)
+        return [u, v, ax, ay - 1.0]
+    return rhs
+
+
+def _rhs1(jet1):
+    def rhs(t, s):
+        if not isinstance(s, list):
+            s = s.tolist()
+        u, v, a, b = s[2], s[3], s[6], s[7]
+        ax, ay, jx, jy = jet1(u, v, a, b)
+        return [u, v, ax, ay - 1.0, a, b, jx, jy]
+    return rhs
+
+
+def _rhs2(jet2):
+    def rhs(t, s):
+        _, _, u, v, _, _, a, b, _, _, c, d = s if isinstance(s, list) else s.tolist()
+        ax, ay, jx, jy, kx, ky = jet2(u, v, a, b, c, d)
+        return [u, v, ax, ay - 1.0, a, b, jx, jy, c, d, kx, ky]
+    return rhs
+
+
+def state_rhs(model, order, w0=complex(1.0, 0.0)):
+    """The right-hand side ``f(t, s)`` of the state and its sensitivities to
+    ``order`` (0, 1 or 2) for ``model``; ``w0`` is the launch velocity, where a
+    user model is first called and checked (ModelError if it breaks the
+    protocol).  Order 2 needs second derivatives: None when the model has
+    none (the caller then uses first-order methods)."""
+    jets = model._jets()
+    if jets is not None:                     # a built-in model: trusted, fused
+        if order == 2 and jets[2] is None:
+            return None
+        return (_rhs0, _rhs1, _rhs2)[order](jets[order])
+    check_model_at(model, w0.real, w0.imag)
+    acc = _Checked(model)
+    if order == 0:
+        rhs = _rhs0(acc)
+    else:
+        jet1 = _user_jet1(model, acc, w0.real, w0.imag)
+        if order == 1:
+            rhs = _rhs1(jet1)
+        elif model.hessian(w0.real, w0.imag) is None:
+            return None
+        else:
+            rhs = _rhs2(_user_jet2(model, acc, jet1))
+    rhs.checked = acc
+    return rhs
