@@ -35,7 +35,7 @@ from cases import CASES  # noqa: E402
 
 import projlib as pl  # noqa: E402
 from projlib.course import curves  # noqa: E402
-from projlib.models import Model  # noqa: E402
+from projlib.flight import fast_paths  # noqa: E402
 
 EXTRA = [
     ("lin drag a0.25", pl.LinearAero(0.25), 0.0, 0.0),
@@ -57,11 +57,11 @@ class search_only:
     """Context: LinearAero without its fast path (the general search)."""
 
     def __enter__(self):
-        self.saved = pl.LinearAero.exact_optimum
-        pl.LinearAero.exact_optimum = Model.exact_optimum
+        self.saved = fast_paths.exact_optimum
+        fast_paths.exact_optimum = lambda model, zeta, gamma, guess: None
 
     def __exit__(self, *exc):
-        pl.LinearAero.exact_optimum = self.saved
+        fast_paths.exact_optimum = self.saved
 
 
 def mpmath_theta(model, zeta, gamma):

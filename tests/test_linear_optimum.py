@@ -11,19 +11,19 @@ from hypothesis import strategies as st
 
 import projlib as pl
 from projlib.course import curves
+from projlib.flight import fast_paths
 from projlib.flight import linear as _linear
-from projlib.models import Model
 from projlib.optimum import search as optimum
 
 
 def general_search(model, zeta=0.0, gamma=0.0):
     """optimum_angle with the closed-form fast path switched off (the previous route)."""
-    saved = type(model).exact_optimum
-    type(model).exact_optimum = Model.exact_optimum
+    saved = fast_paths.exact_optimum
+    fast_paths.exact_optimum = lambda model, zeta, gamma, guess: None
     try:
         return pl.optimum_angle(model, zeta, gamma)
     finally:
-        type(model).exact_optimum = saved
+        fast_paths.exact_optimum = saved
 
 
 def global_search(model, zeta=0.0, gamma=0.0):
@@ -57,7 +57,7 @@ def test_fast_optimum_equals_the_general_and_the_global_search(a, b, z, g):
         assert ref.method == "stationary point"
         assert abs(ref.psi - p) <= 1e-14
     opt = pl.optimum_angle(model, z, g)
-    if model.negligible_air(z, g):      # the vacuum's closed form answers first
+    if fast_paths.negligible_air(model, z, g):      # the vacuum's closed form answers first
         assert abs(opt.psi - p) <= 1e-15
     else:
         assert opt.psi == p and opt.evaluations == got[2]     # the same fast path, same inputs
@@ -182,5 +182,5 @@ LINEAR_RANGES = [e for e in REFERENCE if e["kind"] == "flight" and e["model"] ==
 def test_vectorised_ranges_match_the_high_precision_reference(entry):
     model = pl.LinearAero(**entry["params"])
     th = np.array([0.2, entry["theta"], 1.0])
-    got = model.exact_ranges(th, entry["zeta"])
+    got = fast_paths.exact_ranges(model, th, entry["zeta"])
     assert got[1] == pytest.approx(float(entry["value"]), rel=1e-13, abs=0.0)

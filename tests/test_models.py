@@ -65,18 +65,12 @@ def test_every_model_is_one_protocol_and_a_foreign_object_is_rejected():
         pl.flight_range(object(), 0.5)
 
 
-def test_a_new_model_is_one_class_with_a_right_hand_side_and_a_time_bound():
-    # linear drag written only as a right-hand side: the generic integration
+def test_a_new_model_is_one_class_with_an_acceleration():
+    # linear drag written only as an acceleration: the generic integration
     # must reproduce the closed form of LinearAero
     class Linear(pl.Model):
-        def rhs(self, with_sens):
-            def f(t, s):
-                out = [s[2], s[3], -0.3 * s[2], -0.3 * s[3] - 1.0]
-                return out + [s[6], s[7], -0.3 * s[6], -0.3 * s[7]] if with_sens else out
-            return f
-
-        def time_bound(self, zeta):
-            return 100.0
+        def acceleration(self, u, v):
+            return -0.3 * u, -0.3 * v
     assert pl.flight_range(Linear(), 0.7, -0.2) == pytest.approx(
         pl.flight_range(pl.LinearAero(0.3), 0.7, -0.2), rel=1e-11)
     assert pl.optimum_angle(Linear()).theta == pytest.approx(

@@ -12,6 +12,7 @@ import pytest
 
 import projlib as pl
 from projlib.errors import ParameterError
+from projlib.flight import fast_paths
 from projlib.optimum import search as O
 
 GRID = [(ed, el, z, g)
@@ -26,7 +27,7 @@ def _flight2(ed, el, z, g, p, rtol=1e-13):
     m = pl.QuadraticAero(ed, el)
     prob = O._Problem(m, z, g)
     w0, dw0 = prob.velocity(p)
-    return m.landing_second_order(w0, dw0, g - w0, z, rtol)
+    return fast_paths.landing_second_order(m, w0, dw0, g - w0, z, rtol)
 
 
 @pytest.mark.parametrize("ed, el, z, g", [(0.0, 0.3, 0.0, 0.0), (0.5, 0.3, -0.4, 0.0),
@@ -55,8 +56,8 @@ def test_flights_that_are_not_plain_landings_are_left_to_the_general_solver():
     assert _flight2(0.05, 1.5, -0.5, 0.0, 0.1) is None
     assert _flight2(0.5, 0.3, 0.45, 0.0, 0.3) is None
     m = pl.QuadraticAero(0.5, 0.3)
-    assert m.landing_second_order(complex(1.0, -0.1), 1j, -1.0, -0.5, 1e-10) is None
-    assert pl.LinearAero(0.5).landing_second_order(1j, 1.0, -1j, 0.0, 1e-10) is None
+    assert fast_paths.landing_second_order(m, complex(1.0, -0.1), 1j, -1.0, -0.5, 1e-10) is None
+    assert fast_paths.landing_second_order(pl.LinearAero(0.5), 1j, 1.0, -1j, 0.0, 1e-10) is None
 
 
 @pytest.mark.parametrize("ed, el, z, g", GRID)

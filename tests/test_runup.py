@@ -400,7 +400,7 @@ def test_vacuum_runup_fast_path_equals_the_general_search(gamma, zeta, monkeypat
     search, with the fast path switched off, finds the same maximum."""
     fast = pl.optimum_angle(pl.Vacuum(), zeta=zeta, gamma=gamma)
     assert fast.evaluations == 1         # the literal count of the closed form's one flight
-    monkeypatch.setattr(pl.Vacuum, "exact_optimum", lambda self, z, g, guess: None)
+    monkeypatch.setattr(pl.flight.fast_paths, "exact_optimum", lambda m, z, g, guess: None)
     slow = pl.optimum_angle(pl.Vacuum(), zeta=zeta, gamma=gamma)
     assert slow.evaluations > 1
     assert fast.psi == pytest.approx(slow.psi, abs=1e-12)

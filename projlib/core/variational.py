@@ -50,9 +50,9 @@ _COMPLEX_AGREEMENT = 1e-6
 
 
 def _describe(model):
-    label = getattr(model, "label", None)
-    return f"{type(model).__name__} model {label!r}" if label != type(model).__name__ \
-        else f"model {model!r}"
+    name = type(model).__name__
+    label = getattr(model, "label", name)
+    return f"model {name}" if label == name else f"model {name} ({label!r})"
 
 
 def model_error(model, member, got, expected):
@@ -113,14 +113,13 @@ def check_model_at(model, u, v):
         raise out
     jac = model.jacobian(u, v)
     if jac is not None:                      # None: not given, derived by the library
-        rows = _pair(model, "jacobian", jac, complex_ok=True)
-        if isinstance(rows, ModelError):
-            raise rows
-        for row in rows:
-            checked = _pair(model, "jacobian", row)
-            if isinstance(checked, ModelError):
-                raise model_error(model, "jacobian", jac, "a 2 x 2 of finite real numbers "
-                                  "((dax/du, dax/dv), (day/du, day/dv))")
+        try:
+            rows = [_pair(model, "jacobian", row) for row in jac]
+        except TypeError:
+            rows = []
+        if len(rows) != 2 or any(isinstance(row, ModelError) for row in rows):
+            raise model_error(model, "jacobian", jac, "a 2 x 2 of finite real numbers "
+                              "((dax/du, dax/dv), (day/du, day/dv))")
 
 
 # --------------------------------------------------------------------------
@@ -128,8 +127,17 @@ def check_model_at(model, u, v):
 def _jet_from_jacobian(acc, jac):
     def jet1(u, v, a, b):
         ax, ay = acc(u, v)
-        (j11, j12), (j21, j22) = jac(u, v)
-        return ax, ay, j11 * a + j12 * b, j21 * a + j22 * b
+        m = jac(u, v)
+        try:
+            (j11, j12), (j21, j22) = m
+            jx, jy = float(j11 * a + j12 * b), float(j21 * a + j22 * b)
+        except (TypeError, ValueError):
+            jx = jy = math.nan
+        if not (math.isfinite(jx) and math.isfinite(jy)):
+            acc.error = acc.error or model_error(acc.model, "jacobian", m, "a 2 x 2 of finite "
+                                                 "real numbers")
+            return math.nan, math.nan, math.nan, math.nan
+        return ax, ay, jx, jy
     return jet1
 
 

@@ -4,8 +4,13 @@ from dataclasses import dataclass
 from ..core.limits import MAX_COEFFICIENT
 from ..core.validate import check_real
 from .base import Model
-from .quadratic import (QuadraticAero, _quadratic_jacobian, _quadratic_jets,
-                        _quadratic_time_bound, quadratic_acceleration)
+from .quadratic import (
+    QuadraticAero,
+    _quadratic_jacobian,
+    _quadratic_jets,
+    _quadratic_time_bound,
+    quadratic_acceleration,
+)
 
 __all__ = ["Wind", "MAX_WIND"]
 
