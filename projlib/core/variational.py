@@ -24,19 +24,23 @@ jacobian the directional derivative is a complex step,
 Im a(u + i h a, v + i h b) / h with h |(a, b)| = 1e-30 (exact to rounding),
 when ``acceleration`` accepts complex numbers and the step agrees with a
 central difference at the launch; else a Richardson-extrapolated central
-difference (error ~1e-11 relative).  The built-in models hand over fused jets
-(``Model._jets``) that compute the same quantities in one call.
+difference (error ~1e-11 relative).  The built-in models hand over their
+force law as source (:class:`Kernel`, ``Model._kernel``), compiled here into
+each right-hand side: one function per call, no composition overhead.
 
 A user model's output is checked at every call: two finite real numbers (a
 jacobian: a 2 x 2 of them); otherwise the integration stops and
 :class:`~projlib.errors.ModelError` names the model and what it returned.
 """
 import cmath
+import functools
 import math
+from dataclasses import dataclass
 
 from ..errors import ModelError
 
-__all__ = ["state_rhs", "check_model_at", "model_error"]
+__all__ = ["state_rhs", "check_model_at", "model_error", "Kernel", "compiled", "jacobian_of",
+           "hessian_of"]
 
 #: Complex step, relative to the direction's size (any h below ~1e-20 gives
 #: the derivative to rounding; 1e-30 leaves room for large directions).
@@ -212,6 +216,79 @@ def _user_jet2(model, acc, jet1):
 
 
 # --------------------------------------------------------------------------
+# the built-in models: one compiled function per right-hand side
+@dataclass(frozen=True)
+class Kernel:
+    """A built-in model's force law as Python statements, compiled here into
+    each right-hand side (one function call per step stage, as fast as code
+    written by hand).
+
+    ``source[0]`` sets ``ax, ay`` from ``u, v``; ``source[1]`` also
+    ``jx, jy`` = J (a, b); ``source[2]`` also ``kx, ky`` = J (c, d) +
+    H[(a, b), (a, b)] (None: no second derivatives).  ``params`` are the
+    (name, value) pairs the statements read.
+    """
+
+    params: tuple
+    source: tuple
+
+
+_ARGS = ("u, v", "u, v, a, b", "u, v, a, b, c, d")
+_OUTS = ("ax, ay", "ax, ay, jx, jy", "ax, ay, jx, jy, kx, ky")
+_UNPACK = ("u, v = s[2], s[3]", "u, v, a, b = s[2], s[3], s[6], s[7]",
+           "_, _, u, v, _, _, a, b, _, _, c, d = s")
+#: Eq. 4: x' = u, y' = v, (u', v') = a + (0, -1), and the sensitivities.
+_STATE = ("[u, v, ax, ay - 1.0]", "[u, v, ax, ay - 1.0, a, b, jx, jy]",
+          "[u, v, ax, ay - 1.0, a, b, jx, jy, c, d, kx, ky]")
+
+
+def _indent(source, n):
+    return "".join(" " * n + line + "\n" for line in source.strip().splitlines())
+
+
+@functools.lru_cache(maxsize=64)
+def _factory(kind, order, source, names):
+    """A function of the parameters ``names`` returning the compiled closure:
+    the right-hand side ``f(t, s)`` (kind "rhs") or the jet (kind "jet")."""
+    if kind == "rhs":
+        body = (f"    def rhs(t, s):\n        if not isinstance(s, list):\n"
+                f"            s = s.tolist()\n        {_UNPACK[order]}\n"
+                f"{_indent(source, 8)}        return {_STATE[order]}\n    return rhs\n")
+    else:
+        body = (f"    def jet({_ARGS[order]}):\n{_indent(source, 8)}"
+                f"        return {_OUTS[order]}\n    return jet\n")
+    namespace = {}
+    exec(f"def make({', '.join(names)}):\n{body}", namespace)   # noqa: S102 (our own source)
+    return namespace["make"]
+
+
+def compiled(kernel, kind, order, **override):
+    """The kernel's right-hand side or jet of ``order``, or None if it has no such
+    order; ``override`` replaces parameters (e.g. ``sqrt=np.sqrt`` for arrays)."""
+    source = kernel.source[order]
+    if source is None:
+        return None
+    params = dict(kernel.params, **override)
+    return _factory(kind, order, source, tuple(params))(*params.values())
+
+
+def jacobian_of(jet1, u, v):
+    """((dax/du, dax/dv), (day/du, day/dv)) from a first-order jet."""
+    (_, _, a11, a21), (_, _, a12, a22) = jet1(u, v, 1.0, 0.0), jet1(u, v, 0.0, 1.0)
+    return (a11, a12), (a21, a22)
+
+
+def hessian_of(jet2, u, v):
+    """((ax_uu, ax_uv, ax_vv), (ay_uu, ay_uv, ay_vv)) from a second-order jet:
+    H[e, e] along e = (1, 0), (0, 1) and (1, 1)."""
+    (*_, xuu, yuu), (*_, xvv, yvv) = (jet2(u, v, 1.0, 0.0, 0.0, 0.0),
+                                      jet2(u, v, 0.0, 1.0, 0.0, 0.0))
+    *_, xs, ys = jet2(u, v, 1.0, 1.0, 0.0, 0.0)
+    return (xuu, 0.5 * (xs - xuu - xvv), xvv), (yuu, 0.5 * (ys - yuu - yvv), yvv)
+
+
+# --------------------------------------------------------------------------
+# user models: the right-hand side around the (checked) jets
 def _rhs0(acc):
     def rhs(t, s):
         if not isinstance(s, list):
@@ -234,7 +311,9 @@ def _rhs1(jet1):
 
 def _rhs2(jet2):
     def rhs(t, s):
-        _, _, u, v, _, _, a, b, _, _, c, d = s if isinstance(s, list) else s.tolist()
+        if not isinstance(s, list):
+            s = s.tolist()
+        _, _, u, v, _, _, a, b, _, _, c, d = s
         ax, ay, jx, jy, kx, ky = jet2(u, v, a, b, c, d)
         return [u, v, ax, ay - 1.0, a, b, jx, jy, c, d, kx, ky]
     return rhs
@@ -246,11 +325,9 @@ def state_rhs(model, order, w0=complex(1.0, 0.0)):
     user model is first called and checked (ModelError if it breaks the
     protocol).  Order 2 needs second derivatives: None when the model has
     none (the caller then uses first-order methods)."""
-    jets = model._jets()
-    if jets is not None:                     # a built-in model: trusted, fused
-        if order == 2 and jets[2] is None:
-            return None
-        return (_rhs0, _rhs1, _rhs2)[order](jets[order])
+    kernel = model._kernel()
+    if kernel is not None:                   # a built-in model: trusted, compiled
+        return compiled(kernel, "rhs", order)
     check_model_at(model, w0.real, w0.imag)
     acc = _Checked(model)
     if order == 0:

@@ -89,7 +89,8 @@ class Model:
         """A time by which every flight that lands at ``zeta`` has landed."""
         return 1e4 * (1.0 + abs(zeta))
 
-    def _jets(self):
-        """Fused (acceleration, jet1, jet2) of a built-in model (see
-        projlib.core.variational), or None: the library builds them."""
+    def _kernel(self):
+        """A built-in model's force law as a projlib.core.variational.Kernel
+        (compiled into the right-hand sides), or None: the library builds them
+        around :meth:`acceleration`."""
         return None

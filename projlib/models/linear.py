@@ -4,7 +4,23 @@ from dataclasses import dataclass
 
 from ..core.limits import MAX_COEFFICIENT
 from ..core.validate import check_real
+from ..core.variational import Kernel
 from .base import Model
+
+#: The linear force law of Eq. 9 and its (constant) Jacobian, as statements
+#: (see projlib.core.variational.Kernel).
+_FORCE = """
+ax = -alpha * u - beta * v
+ay = -alpha * v + beta * u
+"""
+_JET = _FORCE + """
+jx = -alpha * a - beta * b
+jy = -alpha * b + beta * a
+"""
+_JET2 = _JET + """
+kx = -alpha * c - beta * d
+ky = -alpha * d + beta * c
+"""
 
 __all__ = ["LinearAero"]
 
@@ -57,19 +73,8 @@ class LinearAero(Model):
     def hessian(self, u, v):
         return (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
 
-    def _jets(self):
-        a, b = self.alpha, self.beta
-
-        def acc(u, v):
-            return -a * u - b * v, -a * v + b * u
-
-        def jet1(u, v, us, vs):
-            return -a * u - b * v, -a * v + b * u, -a * us - b * vs, -a * vs + b * us
-
-        def jet2(u, v, us, vs, uss, vss):
-            return (-a * u - b * v, -a * v + b * u, -a * us - b * vs, -a * vs + b * us,
-                    -a * uss - b * vss, -a * vss + b * uss)
-        return acc, jet1, jet2
+    def _kernel(self):
+        return Kernel((("alpha", self.alpha), ("beta", self.beta)), (_FORCE, _JET, _JET2))
 
     def time_bound(self, zeta):
         return 60.0 + 6.0 * abs(zeta) * (1.0 + self.alpha)

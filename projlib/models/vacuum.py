@@ -2,21 +2,15 @@
 import math
 from dataclasses import dataclass
 
+from ..core.variational import Kernel
 from .base import Model
 
 __all__ = ["Vacuum"]
 
 
-def _zero_jets():
-    def acc(u, v):
-        return 0.0, 0.0
-
-    def jet1(u, v, a, b):
-        return 0.0, 0.0, 0.0, 0.0
-
-    def jet2(u, v, a, b, c, d):
-        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-    return acc, jet1, jet2
+#: No aerodynamic force, to every order (see projlib.core.variational.Kernel).
+_NO_FORCE = Kernel((), ("ax = ay = 0.0", "ax = ay = jx = jy = 0.0",
+                        "ax = ay = jx = jy = kx = ky = 0.0"))
 
 
 @dataclass(frozen=True)
@@ -37,8 +31,8 @@ class Vacuum(Model):
     def hessian(self, u, v):
         return (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
 
-    def _jets(self):
-        return _zero_jets()
+    def _kernel(self):
+        return _NO_FORCE
 
     def time_bound(self, zeta):
         return 2.0 + math.sqrt(2.0 * abs(zeta))

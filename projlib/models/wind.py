@@ -3,14 +3,9 @@ from dataclasses import dataclass
 
 from ..core.limits import MAX_COEFFICIENT
 from ..core.validate import check_real
+from ..core.variational import compiled, jacobian_of
 from .base import Model
-from .quadratic import (
-    QuadraticAero,
-    _quadratic_jacobian,
-    _quadratic_jets,
-    _quadratic_time_bound,
-    quadratic_acceleration,
-)
+from .quadratic import QuadraticAero, _quadratic_time_bound, quadratic_acceleration, quadratic_kernel
 
 __all__ = ["Wind", "MAX_WIND"]
 
@@ -71,13 +66,12 @@ class Wind(Model):
         return quadratic_acceleration(self.eps_d, self.eps_l, u, v, self.wind)
 
     def jacobian(self, u, v):
-        return _quadratic_jacobian(self.eps_d, self.eps_l, u, v, self.wind)
+        return jacobian_of(compiled(self._kernel(), "jet", 1), u, v)
 
-    def _jets(self):
-        # no second derivatives: the optimum search brackets (fast paths of the
-        # calm case, wind = 0, are those of QuadraticAero)
-        acc, jet1, _ = _quadratic_jets(self.eps_d, self.eps_l, self.wind)
-        return acc, jet1, None
+    def _kernel(self):
+        # no second derivatives: the optimum search brackets (the calm case,
+        # wind = 0, takes QuadraticAero's fast paths)
+        return quadratic_kernel(self.eps_d, self.eps_l, self.wind, second_order=False)
 
     def time_bound(self, zeta):
         # the height moves as without wind at the air-relative launch speed <= 1 + |wind|
