@@ -27,23 +27,24 @@ CALLS = 5
 WORKER = """
 import json, sys, time
 import projlib as pl
+CALLS = int(sys.argv[2])
 cases = json.loads(sys.argv[1])
 out = {}
 for name, expr in cases.items():
     eval(expr)                                   # warm up
     times = []
-    for _ in range(%d):
+    for _ in range(CALLS):
         t0 = time.perf_counter()
         eval(expr)
         times.append(time.perf_counter() - t0)
     out[name] = times
 print(json.dumps(out))
-""" % CALLS
+"""
 
 
 def run(tree):
     env = dict(os.environ, PYTHONPATH=tree)
-    res = subprocess.run([sys.executable, "-c", WORKER, json.dumps(CASES)], env=env,
+    res = subprocess.run([sys.executable, "-c", WORKER, json.dumps(CASES), str(CALLS)], env=env,
                          capture_output=True, text=True, check=True)
     return json.loads(res.stdout)
 

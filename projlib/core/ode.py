@@ -1,4 +1,4 @@
-"""Landing of any model given by its right-hand side, with the compiled DOP853.
+"""Landing of any model given by its acceleration, with the compiled DOP853.
 
 Used for the quadratic law (Eq. 4) with lift, for wind, and for every model
 without an exact fast path.  scipy's ``solve_ivp`` spends most of a flight in
@@ -12,8 +12,9 @@ exactly at the requested time, so the landing is as accurate as the
 integration (rtol 1e-12).  Turning points that decide nothing (a dip well
 above zeta, an apex below the highest) are passed without stopping, so a
 looping flight costs its steps only; it is given up after MAX_FLIGHT_STEPS.
-For the quadratic law the energy q**2/2 + y only falls (drag): once it is
-below zeta, the flight provably never comes back up to zeta.
+For a model that declares ``energy_decays`` (the quadratic law: drag only
+takes energy) the energy q**2/2 + y only falls: once it is below zeta, the
+flight provably never comes back up to zeta.
 """
 import math
 import warnings

@@ -3,7 +3,8 @@
 flights.py is the public entry (trajectory, flight_range, flight_time,
 Trajectory); the closed-form and quadrature landings the models call are
 linear.py (vacuum and Eq. 9), hodograph.py (quadratic drag alone) and
-second_order.py (the second-order sensitivities of the Newton search).  The
+second_order.py (the second-order sensitivities of the Newton search), and
+fast_paths.py, which picks them for the built-in models.  The
 generic integration every other flight runs on is projlib.core.ode.
 """
 from .flights import Trajectory, flight_range, flight_time, trajectory

@@ -3,12 +3,13 @@
 All quantities are dimensionless (speeds in units of the launch speed, lengths
 in q_i**2/g, times in q_i/g), exactly as in the paper's Eq. 4.
 
-Every model is a :class:`Model`: it carries its own physics, and the solvers
-(:mod:`projlib.flight`, :mod:`projlib.optimum`) ask it, never its type.  A new
-force model is one subclass that defines :meth:`Model.rhs` (the right-hand
-side with its Jacobian for the variational equations) and
-:meth:`Model.time_bound`; everything else has a default.  :class:`Wind` is
-the example.
+Every model is a :class:`Model`: it carries its physics only.  A new force
+model is one subclass that defines :meth:`Model.acceleration` (the
+aerodynamic acceleration; gravity is added by the library); a Jacobian and
+declared facts are optional and only make it faster (see :class:`Model`).
+The equations of motion and their variational equations are built from it
+by :mod:`projlib.core.variational`; the closed-form fast paths of the
+built-in models live with the solvers, in :mod:`projlib.flight.fast_paths`.
 
 One file per force law: base.py (the protocol), vacuum.py, linear.py (Eq. 9),
 quadratic.py (Eq. 4) and wind.py; a new force model is a new file here,

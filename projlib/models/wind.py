@@ -5,7 +5,12 @@ from ..core.limits import MAX_COEFFICIENT
 from ..core.validate import check_real
 from ..core.variational import compiled, jacobian_of
 from .base import Model
-from .quadratic import QuadraticAero, _quadratic_time_bound, quadratic_acceleration, quadratic_kernel
+from .quadratic import (
+    QuadraticAero,
+    _quadratic_time_bound,
+    quadratic_acceleration,
+    quadratic_kernel,
+)
 
 __all__ = ["Wind", "MAX_WIND"]
 
