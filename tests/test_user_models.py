@@ -163,3 +163,23 @@ def test_a_jacobian_that_breaks_mid_flight_is_a_clear_error():
             return super().jacobian(u, v) if v > -0.2 else ((math.nan, 0.0), (0.0, 0.0))
     with pytest.raises(ModelError, match="LateNaN.*jacobian"):
         pl.optimum_angle(LateNaN(), -1.0)
+
+
+def test_a_subclass_of_a_built_in_model_flies_its_own_force_law():
+    class Heavier(pl.QuadraticAero):     # QuadraticAero's fast paths must not answer for it
+        def acceleration(self, u, v):
+            ax, ay = super().acceleration(u, v)
+            return 2.0 * ax, 2.0 * ay
+    assert pl.flight_range(Heavier(0.25), 0.7, -0.2) == pytest.approx(
+        pl.flight_range(pl.QuadraticAero(0.5), 0.7, -0.2), rel=1e-10)
+    assert pl.optimum_angle(Heavier(0.25, 0.05)).theta == pytest.approx(
+        pl.optimum_angle(pl.QuadraticAero(0.5, 0.1)).theta, abs=1e-9)
+
+
+def test_a_wrong_hand_derived_jacobian_is_a_clear_error():
+    class Wrong(SpinLiftJacobian):
+        def jacobian(self, u, v):
+            (a, b), (c, d) = super().jacobian(u, v)
+            return (a, b), (d, c)        # a transposed row: the classic slip
+    with pytest.raises(ModelError, match="Wrong.*jacobian.*derivatives of acceleration"):
+        pl.optimum_angle(Wrong())

@@ -60,46 +60,46 @@ def _describe(model):
 
 
 def model_error(model, member, got, expected):
-    """The ModelError for a model whose ``member`` returned ``got``."""
-    return ModelError(f"{_describe(model)}: {member}(u, v) must return {expected}, "
-                      f"got {got!r}")
+    """Raise the ModelError for a model whose ``member`` returned ``got``."""
+    raise ModelError(f"{_describe(model)}: {member}(u, v) must return {expected}, "
+                     f"got {got!r}")
 
 
 def _pair(model, member, out, complex_ok=False):
-    """``out`` as two numbers, or the ModelError: finite, real unless ``complex_ok``."""
+    """``out`` as two numbers, finite and real unless ``complex_ok``; else ModelError."""
     try:
         ax, ay = out
     except (TypeError, ValueError):
-        return model_error(model, member, out, "two numbers (ax, ay), the aerodynamic "
-                           "acceleration without gravity")
+        model_error(model, member, out, "two numbers (ax, ay), the aerodynamic "
+                    "acceleration without gravity")
     try:
         finite = cmath.isfinite(ax) and cmath.isfinite(ay)
         real = complex_ok or (complex(ax).imag == 0.0 and complex(ay).imag == 0.0)
     except TypeError:
         finite = real = False
     if not (finite and real):
-        return model_error(model, member, out, "two finite real numbers (ax, ay)")
+        model_error(model, member, out, "two finite real numbers (ax, ay)")
     return ax, ay
 
 
 class _Checked:
     """A user model's acceleration, checked at every call.
 
-    A bad value cannot be raised from inside the compiled integrator (it
-    would go on calling); it is recorded in ``error``, NaN is returned (the
-    integrator then stops at once) and the integration raises it
-    (:func:`raise_recorded`).
+    An exception raised inside the compiled integrator does not stop it (it
+    goes on calling); a bad value is recorded in ``error`` instead, NaN is
+    returned (the integrator then stops at once) and the integration raises
+    the record (:func:`raise_recorded`).
     """
 
     def __init__(self, model):
         self.model, self.acc, self.error = model, model.acceleration, None
 
     def __call__(self, u, v, complex_ok=False):
-        out = _pair(self.model, "acceleration", self.acc(u, v), complex_ok)
-        if isinstance(out, ModelError):
-            self.error = self.error or out
+        try:
+            return _pair(self.model, "acceleration", self.acc(u, v), complex_ok)
+        except ModelError as err:
+            self.error = self.error or err
             return math.nan, math.nan
-        return out
 
 
 def raise_recorded(rhs):
@@ -112,18 +112,17 @@ def raise_recorded(rhs):
 def check_model_at(model, u, v):
     """Call a user model's members once at (u, v): ModelError naming it if they
     do not return what the protocol asks."""
-    out = _pair(model, "acceleration", model.acceleration(u, v))
-    if isinstance(out, ModelError):
-        raise out
+    _pair(model, "acceleration", model.acceleration(u, v))
     jac = model.jacobian(u, v)
-    if jac is not None:                      # None: not given, derived by the library
-        try:
-            rows = [_pair(model, "jacobian", row) for row in jac]
-        except TypeError:
-            rows = []
-        if len(rows) != 2 or any(isinstance(row, ModelError) for row in rows):
-            raise model_error(model, "jacobian", jac, "a 2 x 2 of finite real numbers "
-                              "((dax/du, dax/dv), (day/du, day/dv))")
+    if jac is None:                          # not given: derived by the library
+        return
+    try:
+        rows = [_pair(model, "jacobian", row) for row in jac]
+    except (TypeError, ModelError):
+        rows = []
+    if len(rows) != 2:
+        model_error(model, "jacobian", jac, "a 2 x 2 of finite real numbers "
+                    "((dax/du, dax/dv), (day/du, day/dv))")
 
 
 # --------------------------------------------------------------------------
@@ -138,8 +137,10 @@ def _jet_from_jacobian(acc, jac):
         except (TypeError, ValueError):
             jx = jy = math.nan
         if not (math.isfinite(jx) and math.isfinite(jy)):
-            acc.error = acc.error or model_error(acc.model, "jacobian", m, "a 2 x 2 of finite "
-                                                 "real numbers")
+            try:
+                model_error(acc.model, "jacobian", m, "a 2 x 2 of finite real numbers")
+            except ModelError as err:
+                acc.error = acc.error or err
             return math.nan, math.nan, math.nan, math.nan
         return ax, ay, jx, jy
     return jet1
@@ -195,9 +196,31 @@ def _complex_step_works(model, acc, u, v):
     return True
 
 
+def _trusted(cls, member, over):
+    """True unless ``member`` is inherited from above the class that redefines
+    ``over`` (e.g. a built-in's jacobian under a user's new acceleration)."""
+    return issubclass(_owner(cls, member), _owner(cls, over))
+
+
+def _check_jacobian(model, acc, jet1, u, v):
+    """ModelError if the model's jacobian disagrees with a central difference of its
+    acceleration at (u, v) (a hand-derived Jacobian is easily wrong)."""
+    fd = _jet_central(acc)
+    for a, b in ((1.0, 0.0), (0.0, 1.0)):
+        _, _, jx, jy = jet1(u, v, a, b)
+        _, _, fx, fy = fd(u, v, a, b)
+        if not abs(jx - fx) + abs(jy - fy) <= _COMPLEX_AGREEMENT * (1.0 + abs(fx) + abs(fy)):
+            model_error(model, "jacobian", model.jacobian(u, v),
+                        f"the derivatives of acceleration (a central difference gives "
+                        f"d(ax, ay)/d{'u' if a else 'v'} = ({fx:.9g}, {fy:.9g}))")
+
+
 def _user_jet1(model, acc, u0, v0):
-    if model.jacobian(u0, v0) is not None:
-        return _jet_from_jacobian(acc, model.jacobian)
+    cls = type(model)
+    if _trusted(cls, "jacobian", "acceleration") and model.jacobian(u0, v0) is not None:
+        jet1 = _jet_from_jacobian(acc, model.jacobian)
+        _check_jacobian(model, acc, jet1, u0, v0)
+        return jet1
     if _complex_step_works(model, acc, u0, v0):
         return _jet_complex_step(acc)
     return _jet_central(acc)
@@ -319,13 +342,25 @@ def _rhs2(jet2):
     return rhs
 
 
+def _owner(cls, name):
+    return next(c for c in cls.__mro__ if name in c.__dict__)
+
+
+def _kernel_holds(cls):
+    """False when a subclass redefines the force law below the class whose
+    ``_kernel`` it inherits (its own acceleration must be integrated)."""
+    owner = _owner(cls, "_kernel")
+    return not any(_owner(cls, name) is not owner and issubclass(_owner(cls, name), owner)
+                   for name in ("acceleration", "jacobian", "hessian"))
+
+
 def state_rhs(model, order, w0=complex(1.0, 0.0)):
     """The right-hand side ``f(t, s)`` of the state and its sensitivities to
     ``order`` (0, 1 or 2) for ``model``; ``w0`` is the launch velocity, where a
     user model is first called and checked (ModelError if it breaks the
     protocol).  Order 2 needs second derivatives: None when the model has
     none (the caller then uses first-order methods)."""
-    kernel = model._kernel()
+    kernel = model._kernel() if _kernel_holds(type(model)) else None
     if kernel is not None:                   # a built-in model: trusted, compiled
         return compiled(kernel, "rhs", order)
     check_model_at(model, w0.real, w0.imag)
@@ -336,7 +371,9 @@ def state_rhs(model, order, w0=complex(1.0, 0.0)):
         jet1 = _user_jet1(model, acc, w0.real, w0.imag)
         if order == 1:
             rhs = _rhs1(jet1)
-        elif model.hessian(w0.real, w0.imag) is None:
+        elif (model.hessian(w0.real, w0.imag) is None
+              or not _trusted(type(model), "hessian", "acceleration")
+              or not _trusted(type(model), "hessian", "jacobian")):
             return None
         else:
             rhs = _rhs2(_user_jet2(model, acc, jet1))
