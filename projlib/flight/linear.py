@@ -248,7 +248,6 @@ class _LinearLanding:
 
         Returns ("land", T), ("touch", T), ("turn", t_b) or ("never", None).
         """
-        fl = self.fl
         descending_above = sign < 0.0 and y_a >= self.zeta
         # at a zero of v, v cannot vanish again before its next turning time
         v_quiet_until = next(self.turns.after(t_a), math.inf) if at_v_zero else t_a
@@ -259,34 +258,47 @@ class _LinearLanding:
                 break
             vt = None
             if t >= v_quiet_until or not at_v_zero:
-                vt = fl.v(t)
+                vt = self.fl.v(t)
                 if sign * vt <= 0.0:
-                    if v_prev is None:
-                        v_prev = fl.v(prev)
-                    if vt == 0.0:
-                        t_b = t
-                    elif sign * v_prev <= 0.0:      # v only grazes zero near prev
-                        t_b = prev
-                    else:
-                        t_b = _root(fl.v, prev, t)
-                    if descending_above:
-                        g_b = self.g(t_b)
-                        if 0.0 <= g_b <= self.tol:
-                            return "touch", t_b
-                        if g_b < 0.0:
-                            return "land", _root(self.g, prev, t_b)
-                    return "turn", t_b
+                    return self._v_turn(prev, t, v_prev, vt, sign, descending_above)
             if descending_above:
-                gt = self.g(t)
-                if gt <= 0.0:
-                    return "land", (t if gt == 0.0 else _root(self.g, prev, t))
-                t_hi = self._falls_below_by(t, gt)
-                if t_hi is not None:      # no turn of y is left: skip v's turning times
-                    return "land", _root(self.g, t, t_hi)
-            elif self._never_again(t):
-                return "never", None
+                ended = self._descent_ends(prev, t)
+            else:
+                ended = ("never", None) if self._never_again(t) else None
+            if ended is not None:
+                return ended
             prev, v_prev = t, vt
         return "never", None
+
+    def _v_turn(self, prev, t, v_prev, vt, sign, descending_above):
+        """The segment's end at the zero of v in (prev, t]: a turn, or a touch or
+        landing when the flight was coming down above zeta."""
+        if v_prev is None:
+            v_prev = self.fl.v(prev)
+        if vt == 0.0:
+            t_b = t
+        elif sign * v_prev <= 0.0:      # v only grazes zero near prev
+            t_b = prev
+        else:
+            t_b = _root(self.fl.v, prev, t)
+        if descending_above:
+            g_b = self.g(t_b)
+            if 0.0 <= g_b <= self.tol:
+                return "touch", t_b
+            if g_b < 0.0:
+                return "land", _root(self.g, prev, t_b)
+        return "turn", t_b
+
+    def _descent_ends(self, prev, t):
+        """("land", T) if a flight coming down above zeta crosses it by t (or
+        provably later, in its glide), else None."""
+        gt = self.g(t)
+        if gt <= 0.0:
+            return "land", (t if gt == 0.0 else _root(self.g, prev, t))
+        t_hi = self._falls_below_by(t, gt)
+        if t_hi is not None:      # no turn of y is left: skip v's turning times
+            return "land", _root(self.g, t, t_hi)
+        return None
 
 
 def _effective_beta(alpha, beta, speed, zeta):
