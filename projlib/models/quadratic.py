@@ -1,4 +1,5 @@
 """QuadraticAero: drag and lift proportional to the speed squared (Eq. 4 of the paper)."""
+import functools
 import math
 from dataclasses import dataclass
 
@@ -61,10 +62,15 @@ def quadratic_kernel(eps_d, eps_l, wind=0.0, second_order=True):
                   (_FORCE, _JET1, _JET2 if second_order else None))
 
 
+@functools.lru_cache(maxsize=64)
+def _acceleration_function(eps_d, eps_l, wind):
+    return compiled(quadratic_kernel(eps_d, eps_l, wind), "jet", 0, sqrt=np.sqrt)
+
+
 def quadratic_acceleration(eps_d, eps_l, u, v, wind=0.0):
     """The acceleration of Eq. 4 (without gravity) on floats, complex numbers or
     numpy arrays of (u, v) alike (e.g. many launch angles at once)."""
-    return compiled(quadratic_kernel(eps_d, eps_l, wind), "jet", 0, sqrt=np.sqrt)(u, v)
+    return _acceleration_function(eps_d, eps_l, wind)(u, v)
 
 
 def _quadratic_time_bound(eps_d, eps_l, zeta):
