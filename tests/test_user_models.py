@@ -183,3 +183,12 @@ def test_a_wrong_hand_derived_jacobian_is_a_clear_error():
             return (a, b), (d, c)        # a transposed row: the classic slip
     with pytest.raises(ModelError, match="Wrong.*jacobian.*derivatives of acceleration"):
         pl.optimum_angle(Wrong())
+
+
+def test_flights_that_never_come_up_to_zeta_are_clear_errors_with_the_defaults():
+    with pytest.raises(pl.errors.ZetaAboveApexError):
+        pl.flight_range(Drag15(), 0.2, 0.3)
+    assert pl.optimum_angle(Drag15(), 0.3).theta == pytest.approx(
+        pl.optimum_angle(type("Drag15NoLift", (Drag15,), {"lift": 0.0})(), 0.3).theta, abs=1e-9)
+    with pytest.raises(pl.errors.ZetaAboveApexError):
+        pl.optimum_angle(SpinLift(), 0.45)

@@ -30,8 +30,8 @@ class Model:
     * the declared facts :attr:`lift` (default ``math.inf``, unknown: the
       search scans every angle for a global maximum), :attr:`conservative`
       and :attr:`energy_decays` (default False), and :meth:`time_bound`
-      (default: a generous bound; the step budget MAX_FLIGHT_STEPS bounds
-      the work).
+      (default 200 (1 + |zeta|); the step budget MAX_FLIGHT_STEPS bounds the
+      work of a looping flight).
 
     Safe defaults mean that an undeclared fact costs time, never accuracy.
 
@@ -86,8 +86,15 @@ class Model:
     energy_decays = False
 
     def time_bound(self, zeta):
-        """A time by which every flight that lands at ``zeta`` has landed."""
-        return 1e4 * (1.0 + abs(zeta))
+        """A time by which every flight that lands at ``zeta`` has landed.
+
+        The default, 200 (1 + |zeta|) (two hundred vacuum flight times), ends
+        a flight that never comes back up to zeta with NoLandingError "within
+        the time limit"; a model whose flights last longer (a glider) says so
+        here.  Much longer limits make a flight that falls for ever stiff at
+        terminal speed (DOP853 then stops with ConvergenceError).
+        """
+        return 200.0 * (1.0 + abs(zeta))
 
     def _kernel(self):
         """A built-in model's force law as a projlib.core.variational.Kernel
