@@ -549,7 +549,7 @@ def optimum_angle(model, zeta=0.0, gamma=0.0, *, guess=None):
              else _runup.optimum(gamma, zeta).psi)
         return _raise_or_return(_result(prob, p, Method.STATIONARY))
     fast = _fast_paths.exact_optimum(model, zeta, gamma, lambda: _initial_guess(model, zeta, gamma)
-                               if guess is None else guess)
+                                     if guess is None else guess)
     if fast is not None:            # a closed form's own verified maximum
         p, prob._cache[p], prob.evaluations = fast
         return _result(prob, p, Method.STATIONARY)
