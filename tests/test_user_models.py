@@ -192,3 +192,21 @@ def test_flights_that_never_come_up_to_zeta_are_clear_errors_with_the_defaults()
         pl.optimum_angle(type("Drag15NoLift", (Drag15,), {"lift": 0.0})(), 0.3).theta, abs=1e-9)
     with pytest.raises(pl.errors.ZetaAboveApexError):
         pl.optimum_angle(SpinLift(), 0.45)
+
+
+def test_a_model_with_second_derivatives_takes_newton_steps():
+    ref = pl.QuadraticAero(0.5, 0.1)
+
+    class Quadratic(pl.Model):
+        lift = 0.1
+
+        def acceleration(self, u, v):
+            return ref.acceleration(u, v)
+
+        def jacobian(self, u, v):
+            return ref.jacobian(u, v)
+
+        def hessian(self, u, v):
+            return ref.hessian(u, v)
+    newton, plain = pl.optimum_angle(Quadratic(), -0.3), pl.optimum_angle(ref, -0.3)
+    assert abs(newton.theta - plain.theta) <= 1e-10 and newton.evaluations <= 4

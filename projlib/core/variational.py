@@ -310,36 +310,9 @@ def hessian_of(jet2, u, v):
     return (xuu, 0.5 * (xs - xuu - xvv), xvv), (yuu, 0.5 * (ys - yuu - yvv), yvv)
 
 
-# --------------------------------------------------------------------------
-# user models: the right-hand side around the (checked) jets
-def _rhs0(acc):
-    def rhs(t, s):
-        if not isinstance(s, list):
-            s = s.tolist()
-        u, v = s[2], s[3]
-        ax, ay = acc(u, v)
-        return [u, v, ax, ay - 1.0]
-    return rhs
-
-
-def _rhs1(jet1):
-    def rhs(t, s):
-        if not isinstance(s, list):
-            s = s.tolist()
-        u, v, a, b = s[2], s[3], s[6], s[7]
-        ax, ay, jx, jy = jet1(u, v, a, b)
-        return [u, v, ax, ay - 1.0, a, b, jx, jy]
-    return rhs
-
-
-def _rhs2(jet2):
-    def rhs(t, s):
-        if not isinstance(s, list):
-            s = s.tolist()
-        _, _, u, v, _, _, a, b, _, _, c, d = s
-        ax, ay, jx, jy, kx, ky = jet2(u, v, a, b, c, d)
-        return [u, v, ax, ay - 1.0, a, b, jx, jy, c, d, kx, ky]
-    return rhs
+#: A user model's right-hand sides call its (checked) jet ``f``.
+_CALL_JET = ("ax, ay = f(u, v)", "ax, ay, jx, jy = f(u, v, a, b)",
+             "ax, ay, jx, jy, kx, ky = f(u, v, a, b, c, d)")
 
 
 def _owner(cls, name):
@@ -365,17 +338,15 @@ def state_rhs(model, order, w0=complex(1.0, 0.0)):
         return compiled(kernel, "rhs", order)
     check_model_at(model, w0.real, w0.imag)
     acc = _Checked(model)
-    if order == 0:
-        rhs = _rhs0(acc)
-    else:
-        jet1 = _user_jet1(model, acc, w0.real, w0.imag)
-        if order == 1:
-            rhs = _rhs1(jet1)
-        elif (model.hessian(w0.real, w0.imag) is None
-              or not _trusted(type(model), "hessian", "acceleration")
-              or not _trusted(type(model), "hessian", "jacobian")):
+    jet = acc
+    if order >= 1:
+        jet = _user_jet1(model, acc, w0.real, w0.imag)
+    if order == 2:
+        if (model.hessian(w0.real, w0.imag) is None
+                or not _trusted(type(model), "hessian", "acceleration")
+                or not _trusted(type(model), "hessian", "jacobian")):
             return None
-        else:
-            rhs = _rhs2(_user_jet2(model, acc, jet1))
+        jet = _user_jet2(model, acc, jet)
+    rhs = compiled(Kernel((("f", jet),), _CALL_JET), "rhs", order)
     rhs.checked = acc
     return rhs
