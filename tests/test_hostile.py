@@ -255,7 +255,7 @@ def test_row_7_stiff_integration_is_a_convergence_error_not_a_warning():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         with pytest.raises(ConvergenceError, match="stiff"):
-            engine._checked_integrate(solver, 100.0)   # no public name: the ODE engine's guard
+            engine.checked_integrate(solver, 100.0)   # no public name: the ODE engine's guard
 
 
 def test_row_8_a_search_that_gives_up_is_a_convergence_error():

@@ -30,7 +30,7 @@ from .variational import raise_recorded, state_rhs
 __all__ = ["land_ode", "samples", "QuadraticFlight"]
 
 
-def _checked_integrate(solver, t):
+def checked_integrate(solver, t):
     """solver.integrate(t); ConvergenceError with DOP853's own message if it fails.
 
     scipy reports a failure (e.g. "problem is probably stiff") as a UserWarning
@@ -69,7 +69,7 @@ class QuadraticFlight:
         if t == t_a:
             return list(s_a)
         self._aux.set_initial_value(s_a, t_a)
-        return _checked_integrate(self._aux, t).tolist()
+        return checked_integrate(self._aux, t).tolist()
 
     def steps(self, t_a, s_a, t_end, stop):
         """Accepted steps from (t_a, s_a): calls stop(t, s) after each, which
@@ -84,7 +84,7 @@ class QuadraticFlight:
         r = self._main
         r.set_initial_value(s_a, t_a)
         r.set_solout(solout)
-        _checked_integrate(r, t_end)
+        checked_integrate(r, t_end)
         return last[0], last[1]
 
     def estimate(self, t_a, s_a, t_b, s_b, index, target, rate):
@@ -394,5 +394,5 @@ def samples(model, w0, t):
     out = np.empty((4, len(t)))
     out[:, 0] = s0
     for k in range(1, len(t)):
-        out[:, k] = _checked_integrate(solver, float(t[k]))
+        out[:, k] = checked_integrate(solver, float(t[k]))
     return tuple(np.array(row) for row in out)

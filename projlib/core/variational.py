@@ -25,7 +25,7 @@ Im a(u + i h a, v + i h b) / h with h |(a, b)| = 1e-30 (exact to rounding),
 when ``acceleration`` accepts complex numbers and the step agrees with a
 central difference at the launch; else a Richardson-extrapolated central
 difference (error ~1e-11 relative).  The built-in models hand over their
-force law as source (:class:`Kernel`, ``Model._kernel``), compiled here into
+force law as source (:class:`Kernel`, ``Model.kernel``), compiled here into
 each right-hand side: one function per call, no composition overhead.
 
 A user model's output is checked at every call: two finite real numbers (a
@@ -321,8 +321,8 @@ def _owner(cls, name):
 
 def _kernel_holds(cls):
     """False when a subclass redefines the force law below the class whose
-    ``_kernel`` it inherits (its own acceleration must be integrated)."""
-    owner = _owner(cls, "_kernel")
+    ``kernel`` it inherits (its own acceleration must be integrated)."""
+    owner = _owner(cls, "kernel")
     return not any(_owner(cls, name) is not owner and issubclass(_owner(cls, name), owner)
                    for name in ("acceleration", "jacobian", "hessian"))
 
@@ -333,7 +333,7 @@ def state_rhs(model, order, w0=complex(1.0, 0.0)):
     user model is first called and checked (ModelError if it breaks the
     protocol).  Order 2 needs second derivatives: None when the model has
     none (the caller then uses first-order methods)."""
-    kernel = model._kernel() if _kernel_holds(type(model)) else None
+    kernel = model.kernel() if _kernel_holds(type(model)) else None
     if kernel is not None:                   # a built-in model: trusted, compiled
         return compiled(kernel, "rhs", order)
     check_model_at(model, w0.real, w0.imag)

@@ -90,7 +90,7 @@ def _negligible_air_landing(eps_d, eps_l, w0, zeta, dw0=None):
     """
     eps = eps_d + abs(eps_l)
     speed, v0 = abs(w0), w0.imag
-    descent = _linear._descent(v0, zeta)
+    descent = _linear.descent_speed(v0, zeta)
     if descent is not None and eps * (speed + v0 + descent) ** 2 <= _NEGLIGIBLE:
         return _linear.land_vacuum(w0, zeta, dw0)
     if dw0 is None and zeta == 0.0 and 0.0 < v0 <= 3e-9 * speed:
@@ -159,7 +159,7 @@ def exact_ranges(model, thetas, zeta):
         return None
     if model.alpha == 0.0 and zeta == 0.0:        # lift alone: Eq. 15, continuous branch
         return formulas.lift_only_range(model.beta, thetas)
-    thetas = formulas._check_angles("theta", np.asarray(thetas, dtype=float))
+    thetas = formulas.check_angles("theta", np.asarray(thetas, dtype=float))
     zeta = check_real("zeta", zeta, ZETA_MIN, ZETA_MAX)
     return _linear.ranges(model.alpha, model.beta, thetas, zeta)
 

@@ -21,8 +21,9 @@ __all__ = ["land_vacuum", "land_linear", "states", "LinearFlight", "optimum_line
 
 # --------------------------------------------------------------------------
 # vacuum
-def _descent(v0, zeta):
-    """sqrt(v0**2 - 2 zeta) without underflow of v0**2 (None where negative)."""
+def descent_speed(v0, zeta):
+    """The vertical speed at the landing in vacuum, sqrt(v0**2 - 2 zeta), without
+    underflow of v0**2 (None where negative: the flight never reaches zeta)."""
     if zeta <= 0.0:
         return math.hypot(v0, math.sqrt(-2.0 * zeta))
     h = math.sqrt(2.0 * zeta)
@@ -36,7 +37,7 @@ def land_vacuum(w0, zeta, dw0=None):
     u0, v0 = w0.real, w0.imag
     apex_t = max(v0, 0.0)
     apex_y = 0.5 * apex_t * apex_t
-    descent = _descent(v0, zeta)
+    descent = descent_speed(v0, zeta)
     if descent is None:
         return never(zeta, (apex_t, u0 * apex_t, apex_y))
     T = v0 + descent
@@ -420,7 +421,7 @@ def time_guess(alpha, beta, w0, zeta):
     or, where that is not clearly positive, the first order kept positive; None
     where even a vacuum flight would not come down to zeta."""
     u, v = w0.real, w0.imag
-    d = _descent(v, zeta)
+    d = descent_speed(v, zeta)
     if not d:
         return None
     T0 = v + d

@@ -28,7 +28,7 @@ import numpy as np
 
 from ..core.landing import Landing, Status
 from ..core.limits import ATOL, RTOL
-from ..core.ode import QuadraticFlight, _checked_integrate
+from ..core.ode import QuadraticFlight, checked_integrate
 from ..core.variational import state_rhs
 from ..errors import ConvergenceError
 from . import hodograph as _hodograph
@@ -48,7 +48,7 @@ class _Flight(QuadraticFlight):
         self._aux.set_integrator("dop853", rtol=self.rtol, atol=self.atol, nsteps=200000,
                                  first_step=abs(t - t_a))
         self._aux.set_initial_value(s_a, t_a)
-        return _checked_integrate(self._aux, t).tolist()
+        return checked_integrate(self._aux, t).tolist()
 
 
 @dataclass(frozen=True, slots=True)

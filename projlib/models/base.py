@@ -96,7 +96,7 @@ class Model:
         """
         return 200.0 * (1.0 + abs(zeta))
 
-    def _kernel(self):
+    def kernel(self):
         """A built-in model's force law as a projlib.core.variational.Kernel
         (compiled into the right-hand sides), or None: the library builds them
         around :meth:`acceleration`."""

@@ -73,7 +73,7 @@ class LinearAero(Model):
     def hessian(self, u, v):
         return (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
 
-    def _kernel(self):
+    def kernel(self):
         return Kernel((("alpha", self.alpha), ("beta", self.beta)), (_FORCE, _JET, _JET2))
 
     def time_bound(self, zeta):

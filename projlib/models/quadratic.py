@@ -73,7 +73,7 @@ def quadratic_acceleration(eps_d, eps_l, u, v, wind=0.0):
     return _acceleration_function(eps_d, eps_l, wind)(u, v)
 
 
-def _quadratic_time_bound(eps_d, eps_l, zeta):
+def quadratic_time_bound(eps_d, eps_l, zeta):
     """A time by which any flight that will land has landed (drag > 0).
 
     With lift the flight ends in a steady glide that sinks at
@@ -125,16 +125,16 @@ class QuadraticAero(Model):
         return quadratic_acceleration(self.eps_d, self.eps_l, u, v)
 
     def jacobian(self, u, v):
-        return jacobian_of(compiled(self._kernel(), "jet", 1), u, v)
+        return jacobian_of(compiled(self.kernel(), "jet", 1), u, v)
 
     def hessian(self, u, v):
-        return hessian_of(compiled(self._kernel(), "jet", 2), u, v)
+        return hessian_of(compiled(self.kernel(), "jet", 2), u, v)
 
-    def _kernel(self):
+    def kernel(self):
         return quadratic_kernel(self.eps_d, self.eps_l)
 
     def time_bound(self, zeta):
-        return _quadratic_time_bound(self.eps_d, self.eps_l, zeta)
+        return quadratic_time_bound(self.eps_d, self.eps_l, zeta)
 
     @property
     def lift(self):

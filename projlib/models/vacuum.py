@@ -31,7 +31,7 @@ class Vacuum(Model):
     def hessian(self, u, v):
         return (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
 
-    def _kernel(self):
+    def kernel(self):
         return _NO_FORCE
 
     def time_bound(self, zeta):

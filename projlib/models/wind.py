@@ -7,9 +7,9 @@ from ..core.variational import compiled, jacobian_of
 from .base import Model
 from .quadratic import (
     QuadraticAero,
-    _quadratic_time_bound,
     quadratic_acceleration,
     quadratic_kernel,
+    quadratic_time_bound,
 )
 
 __all__ = ["Wind", "MAX_WIND"]
@@ -71,16 +71,16 @@ class Wind(Model):
         return quadratic_acceleration(self.eps_d, self.eps_l, u, v, self.wind)
 
     def jacobian(self, u, v):
-        return jacobian_of(compiled(self._kernel(), "jet", 1), u, v)
+        return jacobian_of(compiled(self.kernel(), "jet", 1), u, v)
 
-    def _kernel(self):
+    def kernel(self):
         # no second derivatives: the optimum search brackets (the calm case,
         # wind = 0, takes QuadraticAero's fast paths)
         return quadratic_kernel(self.eps_d, self.eps_l, self.wind, second_order=False)
 
     def time_bound(self, zeta):
         # the height moves as without wind at the air-relative launch speed <= 1 + |wind|
-        return (1.0 + abs(self.wind)) * _quadratic_time_bound(self.eps_d, self.eps_l, zeta)
+        return (1.0 + abs(self.wind)) * quadratic_time_bound(self.eps_d, self.eps_l, zeta)
 
     @property
     def lift(self):

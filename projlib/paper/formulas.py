@@ -81,7 +81,6 @@ def check_angles(name, value):
     return check_angle(name, value) + 0.0
 
 
-_check_angles = check_angles   # the old name: models/linear.py still calls it (remove with it)
 
 
 def _output(values, scalar):
