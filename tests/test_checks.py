@@ -282,7 +282,7 @@ def test_check_prints_a_tick_and_returns_true_for_the_right_answer(capsys):
 
 @pytest.mark.parametrize("exercise, answer", [
     ("01.2", formulas.vacuum_range),
-    ("02.1", lesson02._rhs_eq4),
+    ("02.1", lesson02.rhs_eq4),
     ("03.1", formulas.lift_only_optimum_angle),
     ("04.1", formulas.perturbation_optimum_angle),
     ("06.1", runup.launch_speed),

@@ -3,6 +3,7 @@ import math
 
 import projlib as pl
 
+from ...models.quadratic import quadratic_acceleration
 from ...paper import formulas
 from .core import (
     G_SI,
@@ -11,7 +12,18 @@ from .core import (
 )
 
 
-def _rhs_eq4(t, s, eps_d, eps_l, drag_power=1.0, lift_sign=1.0, gravity=1.0):
+def rhs_eq4(t, s, eps_d, eps_l):
+    """Eq. 4 as 02.1 asks for it: the state's derivatives, from the model's own
+    acceleration (the library's one copy of the force law) plus gravity."""
+    u, v = float(s[2]), float(s[3])
+    ax, ay = quadratic_acceleration(eps_d, eps_l, u, v)
+    return [u, v, ax, ay - 1.0]
+
+
+def _mistaken_rhs(t, s, eps_d, eps_l, drag_power=1.0, lift_sign=1.0, gravity=1.0):
+    """The typical wrong versions of Eq. 4 that 02.1's hints recognise: forces
+    growing like q**drag_power (not q**2), lift turned the wrong way, gravity left
+    out or in m/s^2."""
     u, v = float(s[2]), float(s[3])
     q = math.hypot(u, v) ** drag_power
     return [u, v, -eps_d * q * u - lift_sign * eps_l * q * v,
@@ -31,19 +43,19 @@ _GRID = "close, but not to the tolerance: the grid is too coarse, refine around 
 
 CHECKS = {
     "02.1": Check(
-        "rhs(t, s, eps_d, eps_l): Eq. 4", "function", _rhs_eq4, atol=1e-12, rtol=1e-12,
+        "rhs(t, s, eps_d, eps_l): Eq. 4", "function", rhs_eq4, atol=1e-12, rtol=1e-12,
         probes=((0.0, (0.0, 0.0, 0.8, 0.6), 0.5, 0.0), (1.0, (1.0, 0.2, 0.5, -0.3), 0.3, 0.2),
                 (0.5, (0.3, 0.4, 1.2, 0.9), 1.0, 0.7)),
         mistakes=lambda: [
-            (lambda t, s, d, l: _rhs_eq4(t, s, d, l, drag_power=0.0),
+            (lambda t, s, d, l: _mistaken_rhs(t, s, d, l, drag_power=0.0),
              ("that is the linearized law (Eq. 9): in Eq. 4 the forces grow like q^2, "
               "so du/dt = -eps_D q u - eps_L q v with q = sqrt(u^2 + v^2)")),
-            (lambda t, s, d, l: _rhs_eq4(t, s, d, l, lift_sign=-1.0),
+            (lambda t, s, d, l: _mistaken_rhs(t, s, d, l, lift_sign=-1.0),
              "sign error in the lift: backspin lifts, +eps_L q u in dv/dt (and -eps_L q v in du/dt)"),
-            (lambda t, s, d, l: _rhs_eq4(t, s, d, l, gravity=0.0), "gravity is missing in dv/dt"),
-            (lambda t, s, d, l: _rhs_eq4(t, s, d, l, gravity=G_SI),
+            (lambda t, s, d, l: _mistaken_rhs(t, s, d, l, gravity=0.0), "gravity is missing in dv/dt"),
+            (lambda t, s, d, l: _mistaken_rhs(t, s, d, l, gravity=G_SI),
              "off by a factor of g: in the dimensionless Eq. 4 gravity is -1, not -9.81"),
-            (lambda t, s, d, l: _rhs_eq4(t, s, d, l, drag_power=2.0),
+            (lambda t, s, d, l: _mistaken_rhs(t, s, d, l, drag_power=2.0),
              "the force is proportional to q^2: the components are q u and q v, not q^2 u")],
         fallback="not yet: return [u, v, du/dt, dv/dt] with Eq. 4 for du/dt and dv/dt"),
     "02.2": Check(
