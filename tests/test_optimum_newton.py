@@ -12,7 +12,8 @@ import pytest
 
 import projlib as pl
 from projlib.errors import ParameterError
-from projlib.optimum import search as O
+from projlib.optimum import problem, readable, scan
+from projlib.optimum.result import NoFiniteOptimum, NotCertified
 
 GRID = [(ed, el, z, g)
         for ed in (0.0, 0.1, 0.5, 1.2, 3.0)
@@ -24,7 +25,7 @@ GRID = [(ed, el, z, g)
 
 def _flight2(ed, el, z, g, p, rtol=1e-13):
     m = pl.QuadraticAero(ed, el)
-    prob = O._Problem(m, z, g)
+    prob = problem.Problem(m, z, g)
     w0, dw0 = prob.velocity(p)
     return m.landing_second_order(w0, dw0, g - w0, z, rtol)
 
@@ -42,7 +43,7 @@ def test_second_derivatives_match_central_differences(ed, el, z, g):
     assert b.d2T == pytest.approx((c.dT - a.dT) / (2 * h), rel=1e-6, abs=1e-7)
     # the first-order part is the general solver's slope
     m = pl.QuadraticAero(ed, el)
-    w0, dw0 = O._Problem(m, z, g).velocity(p)
+    w0, dw0 = problem.Problem(m, z, g).velocity(p)
     assert b.dL == pytest.approx(pl.flight.flights._land(m, w0, z, dw0).slope, rel=1e-9, abs=1e-11)
 
 
@@ -50,7 +51,7 @@ def test_flights_that_are_not_plain_landings_are_left_to_the_general_solver():
     # a flight that dips before landing (strong lift, grazing launch), one that never
     # reaches zeta, and a falling launch
     m = pl.QuadraticAero(0.05, 1.5)
-    w0, dw0 = O._Problem(m, -0.5, 0.0).velocity(0.1)
+    w0, dw0 = problem.Problem(m, -0.5, 0.0).velocity(0.1)
     assert pl.flight.flights._land(m, w0, -0.5, dw0).dips > 0
     assert _flight2(0.05, 1.5, -0.5, 0.0, 0.1) is None
     assert _flight2(0.5, 0.3, 0.45, 0.0, 0.3) is None
@@ -66,19 +67,23 @@ def test_newton_path_agrees_with_the_global_search(ed, el, z, g):
         got = pl.optimum_angle(m, z, g)
     except pl.errors.ProjlibError:
         pytest.skip("no optimum here")
-    prob = O._Problem(m, z, g)
-    ref = O._global_search(prob, O.HALF_PI)
-    if isinstance(ref, Exception):
-        pytest.skip(f"the global search cannot certify it: {ref}")
+    prob = problem.Problem(m, z, g)
+    try:
+        ref = scan.global_optimum(prob, problem.HALF_PI)
+    except (NotCertified, pl.errors.NoLandingError) as err:
+        pytest.skip(f"the global search cannot certify it: {err}")
     assert got.psi == pytest.approx(ref.psi, abs=1e-9)
     assert got.range == pytest.approx(ref.range, rel=1e-11)
     assert got.flight_time == pytest.approx(ref.flight_time, rel=1e-8)
     # and with the bracketing search it replaces, to that one's error (its roots are
     # of flights at SEARCH_RTOL: measured up to 7.4e-11 rad off at (0.5, 0.05, 0, 0),
     # where the Newton path is 7e-15 from a brentq root of flights at rtol 1e-13)
-    prob = O._Problem(m, z, g)
-    old = O._local_search(prob, O.HALF_PI, O._initial_guess(m, z, g))
-    if not isinstance(old, Exception):
+    prob = problem.Problem(m, z, g)
+    try:
+        old = readable.local_optimum(prob, problem.HALF_PI, problem.initial_guess(m, z, g))
+    except (NotCertified, NoFiniteOptimum):
+        old = None
+    if old is not None:
         assert got.psi == pytest.approx(old.psi, abs=2e-10)
         assert got.range == pytest.approx(old.range, rel=1e-12)
 
