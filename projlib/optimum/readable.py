@@ -121,11 +121,11 @@ def local_optimum(prob, hi, guess):
     p0 = min(max(guess, lo + 1e-3 * (hi - lo)), hi)
     if prob.landing(p0) is None:
         check_reachable(prob)                 # bad input: no search can help
-    a, b = bracket_from_guess(prob, p0, lo, hi)
+    a, b = bracket_from_guess(prob, p0, lo, hi)               # step 1
     if a == b:   # a boundary, or the slope vanished exactly at a probe
         p, method = a, classify_point(prob, a, lo, hi, Method.STATIONARY)
     else:
-        p, method = stationary_or_jump(prob, a, b)
+        p, method = stationary_or_jump(prob, a, b)            # step 2: dL/dp = 0
     res = prob.boundary_value(p)
     # with lift, a flight that dips, a boundary or an unreachable angle met on
     # the way mean the range may have other pieces: only a global scan can tell
@@ -133,7 +133,7 @@ def local_optimum(prob, hi, guess):
     if res is None or res.dips or method is Kind.JUMP or lifted and (
             method.boundary or prob.infeasible_seen):
         raise search_failed(p)
-    return optimum_at(prob, p, method)
+    return optimum_at(prob, p, method)                        # step 3
 
 
 def bracket_from_guess(prob, p0, lo, hi):
