@@ -21,7 +21,7 @@ The path, in three steps:
    [0, pi/2], that end is the optimum (a boundary maximum).
 2. Shrink the bracket by the secant method, falling back to bisection
    whenever a secant step would leave it, until the root is known to
-   1e-12 rad.
+   ~1e-11 rad (``XTOL``; 1e-15 for the closed-form models).
 3. Report the flight at the root (``result.optimum_at``).
 
 It is plain: none of the accelerators of ``projlib.optimum.optimum_angle``
