@@ -82,7 +82,7 @@ def optimum_angle(model, zeta=0.0, gamma=0.0, *, guess=None):
     zeta, gamma = prob.zeta, prob.gamma
     if guess is not None:
         guess = check_real("guess", guess, 0.0, HALF_PI)
-    closed = _closed_form(prob)
+    closed = _closed_form(prob)     # 1. closed forms
     if closed is not None:
         return closed
     fast = model.exact_optimum(zeta, gamma, lambda: initial_guess(model, zeta, gamma)
@@ -91,15 +91,15 @@ def optimum_angle(model, zeta=0.0, gamma=0.0, *, guess=None):
         p, prob.cache[p], prob.evaluations = fast
         return optimum_at(prob, p, Method.STATIONARY)
     p0 = initial_guess(model, zeta, gamma) if guess is None else guess
-    found = newton_optimum(prob, HALF_PI, p0, warm=guess is not None)
+    found = newton_optimum(prob, HALF_PI, p0, warm=guess is not None)   # 2. Newton
     if found is not None:
         return found
-    try:
+    try:                            # 3. the readable path: bracket, then secant
         return local_optimum(prob, HALF_PI, p0)
     except (NotCertified, NoFiniteOptimum):
         if not model.lift > 0.0:
             raise
-    return global_optimum(prob, HALF_PI)   # a looping flight met on the way
+    return global_optimum(prob, HALF_PI)   # 4. a looping flight met on the way: scan
 
 
 def _closed_form(prob):
