@@ -14,7 +14,7 @@ import projlib as pl
 from projlib.course import curves
 from projlib.flight import fast_paths
 from projlib.flight import linear as _linear
-from projlib.optimum import search as optimum
+from projlib.optimum import problem, scan
 
 
 def general_search(model, zeta=0.0, gamma=0.0):
@@ -29,16 +29,12 @@ def general_search(model, zeta=0.0, gamma=0.0):
 
 def global_search(model, zeta=0.0, gamma=0.0):
     """The scan over every smooth piece of the range, edges and ends (no local shortcut)."""
-    prob = optimum._Problem(model, zeta, gamma)
-    found = optimum._global_search(prob, optimum.HALF_PI)
-    if isinstance(found, Exception):
-        raise found
-    return found
+    return scan.global_optimum(problem.Problem(model, zeta, gamma))
 
 
 def fast(model, zeta=0.0, gamma=0.0):
     def guess():
-        return optimum._initial_guess(model, zeta, gamma)
+        return problem.initial_guess(model, zeta, gamma)
     return _linear.optimum_linear(model.alpha, model.beta, zeta, gamma, guess)
 
 

@@ -16,7 +16,7 @@ from ..core.limits import MAX_CURVE_STEPS, MAX_FLIGHT_STEPS
 from ..core.validate import check_angle
 from ..errors import NoLandingError, ParameterError, ProjlibError, TooManyLoopsError
 from ..flight import fast_paths as _fast_paths
-from ..flight.flights import _check_model, _check_zeta, _land, flight_range, trajectory
+from ..flight.flights import check_model, check_zeta, flight_range, land, trajectory
 from ..optimum import optimum_angle
 
 __all__ = ["range_curve", "range_curve_deg", "angle_losses", "numerical_optima",
@@ -45,8 +45,8 @@ def range_curve(model, thetas, zeta=0.0):
     1.0
     """
     thetas = np.asarray(thetas, dtype=float)
-    _check_model(model)
-    zeta = _check_zeta(zeta)
+    check_model(model)
+    zeta = check_zeta(zeta)
     exact = _fast_paths.exact_ranges(model, thetas, zeta)
     if exact is not None:
         return exact
@@ -56,7 +56,7 @@ def range_curve(model, thetas, zeta=0.0):
         theta = check_angle("thetas", float(th))
         if budget <= 0:
             break                       # given up: the rest stays NaN (MAX_CURVE_STEPS)
-        res = _land(model, complex(math.cos(theta), math.sin(theta)), zeta,
+        res = land(model, complex(math.cos(theta), math.sin(theta)), zeta,
                     max_steps=min(MAX_FLIGHT_STEPS, budget))
         budget -= res.steps
         if res.lands:                   # else no landing, or given up (MAX_FLIGHT_STEPS)

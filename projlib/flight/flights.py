@@ -91,7 +91,7 @@ class Trajectory:
 
 # --------------------------------------------------------------------------
 # argument checks
-def _check_model(model):
+def check_model(model):
     if not isinstance(model, Model):
         raise ParameterError(
             "model must be projlib.Vacuum(), LinearAero(alpha, beta), "
@@ -100,7 +100,7 @@ def _check_model(model):
     return model
 
 
-def _check_zeta(zeta, speed=1.0, high_open=False):
+def check_zeta(zeta, speed=1.0, high_open=False):
     """A landing height, at most the vacuum apex of a vertical launch at ``speed``."""
     return check_real("zeta", zeta, ZETA_MIN, ZETA_MAX * speed * speed, high_open=high_open)
 
@@ -110,7 +110,7 @@ def _check_speed(speed):
 
 
 # --------------------------------------------------------------------------
-def _land(model, w0, zeta, dw0=None, rtol=None, max_steps=None):
+def land(model, w0, zeta, dw0=None, rtol=None, max_steps=None):
     """Landing of ``model`` launched with complex velocity ``w0``: a Landing.
 
     ``dw0`` is the derivative of the launch velocity with respect to a launch
@@ -125,7 +125,7 @@ def _land(model, w0, zeta, dw0=None, rtol=None, max_steps=None):
 
 def _landed(model, w0, zeta):
     """The Landing of a flight that must land (else its NoLandingError)."""
-    res = _land(model, w0, zeta)
+    res = land(model, w0, zeta)
     if not res.lands:
         raise res.error()
     return res
@@ -137,9 +137,9 @@ def _launch_velocity(theta, speed=1.0):
 
 
 def _checked(model, theta, zeta, speed):
-    _check_model(model)
+    check_model(model)
     speed = _check_speed(speed)
-    return check_angle("theta", theta), _check_zeta(zeta, speed), speed
+    return check_angle("theta", theta), check_zeta(zeta, speed), speed
 
 
 def flight_time(model, theta, zeta=0.0, *, speed=1.0):
