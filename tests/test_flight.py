@@ -250,7 +250,7 @@ def test_no_landing_errors_are_public_and_keep_their_parents():
     from projlib.errors import TooManyLoopsError, ZetaAboveApexError
     assert issubclass(ZetaAboveApexError, ParameterError)
     assert issubclass(ZetaAboveApexError, NoLandingError)
-    assert issubclass(TooManyLoopsError, ConvergenceError)   # a search that gave up (issue 9 row 8)
+    assert issubclass(TooManyLoopsError, ConvergenceError)   # a search that gave up is a convergence failure
     assert not issubclass(TooManyLoopsError, NoLandingError)
     with pytest.raises(ZetaAboveApexError) as info:
         pl.flight_range(pl.QuadraticAero(0.5, 0.2), 0.3, zeta=0.2)

@@ -220,13 +220,16 @@ def test_strong_lift_with_low_landing_reports_that_no_angle_lands():
 
 # --- strong lift: looping flights, jumps and edges ------------------------------------
 def grid_best(model, zeta, n):
-    best = -math.inf
+    """The longest range on an (n+1)-angle grid; angles that never land or loop too long
+    are skipped, but most of the grid must land (else the comparison would be empty)."""
+    ranges = []
     for k in range(n + 1):
         try:
-            best = max(best, pl.flight_range(model, (math.pi / 2) * k / n, zeta))
+            ranges.append(pl.flight_range(model, (math.pi / 2) * k / n, zeta))
         except (NoLandingError, TooManyLoopsError):
             pass
-    return best
+    assert len(ranges) >= n // 4, f"only {len(ranges)} of {n + 1} grid angles land"
+    return max(ranges)
 
 
 @pytest.mark.parametrize("model,zeta,n", [
@@ -290,8 +293,9 @@ def test_initial_slope_helper_extrapolates_the_paper_slopes():
 
 
 @pytest.mark.parametrize("eps_d,eps_l", [(0.5, 0.0), (0.0, 1.0)])
-def test_regressions_seen_during_the_speed_work(eps_d, eps_l):
-    # both once raised while the solver was being rewritten
+def test_pure_drag_and_pure_lift_optima_are_found(eps_d, eps_l):
+    # drag alone has a stationary maximum below 45 degrees; lift alone (eps_L = 1) the
+    # longest flight at theta = 0, 2.2214415 = pi/sqrt(2)
     opt = pl.optimum_angle(pl.QuadraticAero(eps_d, eps_l))
     if eps_l == 1.0:
         assert opt.theta == 0.0 and opt.range == pytest.approx(2.2214415, abs=1e-6)

@@ -1,4 +1,4 @@
-"""Newton steps of the optimum search (issue 13): second derivatives and agreement.
+"""Newton steps of the optimum search: second derivatives and agreement.
 
 The second-order sensitivities (projlib.flight.second_order) are checked against
 central differences of the first-order ones; the Newton path of

@@ -33,14 +33,14 @@ GAMMA_MAX = 1000.0
 #: Largest number of turning points followed before a looping flight is given up.
 MAX_TURNS = 2000
 #: Integration steps after which one flight is given up (TooManyLoopsError):
-#: about 5 s of work here under load (2 cores, load 5), 2 s alone; a loop
-#: takes about 40 steps, so a flight is followed through some 400 loops.
+#: a loop takes about 40 steps, so a flight is followed through some 400 loops,
+#: a couple of seconds of work (every public call answers within 10 s).
 MAX_FLIGHT_STEPS = 16000
 #: Integration steps one optimum search may spend over all its flights before
-#: it gives up (SearchBudgetError): about 2 s of work here, under load.
+#: it gives up (SearchBudgetError): half of one flight's budget.
 MAX_SEARCH_STEPS = 8000
 #: Integration steps one range curve may spend over all its angles; past it the
-#: remaining angles are given up (NaN, as a flight given up): about 3.5 s here alone.
+#: remaining angles are given up (NaN, as a flight given up): a few seconds of work.
 #: The lessons' curves take at most ~30000 (QuadraticAero(0.05, 1.5), zeta = -0.5).
 MAX_CURVE_STEPS = 64000
 #: Tolerances of the ODE integrations (quadratic law and every model with a rhs).
