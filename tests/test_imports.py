@@ -12,11 +12,14 @@ from pathlib import Path
 import pytest
 
 HEAVY = ("sympy", "matplotlib", "ipywidgets")
-PHYSICS = ("core", "core.validate", "core.limits", "core.landing", "core.ode",
-           "models", "models.base", "models.vacuum", "models.linear", "models.quadratic",
-           "models.wind", "flight", "flight.flights", "flight.linear", "flight.hodograph",
-           "flight.second_order", "optimum", "optimum.search", "paper", "paper.formulas",
-           "paper.runup", "sports", "sports.data")
+ROOT = Path(__file__).resolve().parents[1] / "projlib"
+#: Every module of the physics layers (found in the tree, so a new one is covered);
+#: of them only the perturbation series may import sympy.
+PHYSICS = tuple(sorted(
+    ".".join(f.relative_to(ROOT).with_suffix("").parts).removesuffix(".__init__")
+    for layer in ("core", "models", "flight", "optimum", "paper", "sports")
+    for f in (ROOT / layer).rglob("*.py")
+    if f.stem not in ("perturbation", "perturbation_table")))
 
 
 def _package_dir():
@@ -57,11 +60,8 @@ def test_star_import_gives_every_public_name_and_module_that_exists():
     assert proc.stdout.strip() == "[]"
 
 
-@pytest.mark.parametrize("name", ["models", "models.base", "models.vacuum", "models.linear",
-                                  "models.quadratic", "models.wind", "flight", "flight.flights",
-                                  "optimum", "optimum.search", "errors", "core.limits",
-                                  "core.landing", "flight.linear", "core.ode",
-                                  "flight.hodograph"])
+@pytest.mark.parametrize("name", [n for n in PHYSICS if n != "core"          # a bare package
+                                  and not n.startswith(("paper", "sports"))] + ["errors"])
 def test_each_core_module_declares_what_it_exports(name):
     module = importlib.import_module(f"projlib.{name}")
     assert module.__all__ and all(hasattr(module, n) for n in module.__all__)

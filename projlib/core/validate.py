@@ -13,6 +13,8 @@ import numpy as np
 
 from ..errors import ParameterError
 
+__all__ = ["fmt", "is_real", "check_real", "check_angle", "check_int"]
+
 
 def fmt(x):
     """Full-precision text of a float: shortest repr that reads back the same value."""
