@@ -57,11 +57,15 @@ class QuadraticFlight:
         self.rtol, self.atol = rtol, atol
         self.s0 = list(s0)
         self._main = self._solver()
-        self._aux = self._solver()
+        self._aux = self._solver(self.aux_first_step)
 
-    def _solver(self):
+    #: First step of the re-integrations of :meth:`state_at` (0: DOP853's own guess).
+    aux_first_step = 0.0
+
+    def _solver(self, first_step=0.0):
         r = ode(self.rhs)
-        r.set_integrator("dop853", rtol=self.rtol, atol=self.atol, nsteps=200000)
+        r.set_integrator("dop853", rtol=self.rtol, atol=self.atol, nsteps=200000,
+                         first_step=first_step)
         return r
 
     def state_at(self, t_a, s_a, t):

@@ -285,6 +285,14 @@ def _factory(kind, order, source, names):
     return namespace["make"]
 
 
+@functools.lru_cache(maxsize=256)
+def _builtin_rhs(model, order):
+    """A built-in model's compiled right-hand side (None: no such order, or no
+    kernel), built once per model (the built-ins are frozen, hashable)."""
+    kernel = model.kernel()
+    return None if kernel is None else compiled(kernel, "rhs", order)
+
+
 def compiled(kernel, kind, order, **override):
     """The kernel's right-hand side or jet of ``order``, or None if it has no such
     order; ``override`` replaces parameters (e.g. ``sqrt=np.sqrt`` for arrays)."""
@@ -319,6 +327,7 @@ def _owner(cls, name):
     return next(c for c in cls.__mro__ if name in c.__dict__)
 
 
+@functools.lru_cache(maxsize=None)
 def _kernel_holds(cls):
     """False when a subclass redefines the force law below the class whose
     ``kernel`` it inherits (its own acceleration must be integrated)."""
@@ -333,9 +342,10 @@ def state_rhs(model, order, w0=complex(1.0, 0.0)):
     user model is first called and checked (ModelError if it breaks the
     protocol).  Order 2 needs second derivatives: None when the model has
     none (the caller then uses first-order methods)."""
-    kernel = model.kernel() if _kernel_holds(type(model)) else None
-    if kernel is not None:                   # a built-in model: trusted, compiled
-        return compiled(kernel, "rhs", order)
+    if _kernel_holds(type(model)):
+        rhs = _builtin_rhs(model, order)
+        if rhs is not None or model.kernel() is not None:
+            return rhs                       # a built-in model: trusted, compiled
     check_model_at(model, w0.real, w0.imag)
     acc = _Checked(model)
     jet = acc

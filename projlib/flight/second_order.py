@@ -40,13 +40,15 @@ class _Flight(QuadraticFlight):
     """A QuadraticFlight whose re-integrations inside an accepted step (to locate
     the landing) start with the whole remaining interval as the first step: one
     DOP853 step each instead of the ~2 its step-size heuristic takes (measured:
-    half the right-hand-side calls of locating a landing)."""
+    half the right-hand-side calls of locating a landing).  A first step larger
+    than any interval does it: DOP853 clips a step that would pass the end to
+    end exactly there."""
+
+    aux_first_step = 1e300
 
     def state_at(self, t_a, s_a, t):
         if t == t_a:
             return list(s_a)
-        self._aux.set_integrator("dop853", rtol=self.rtol, atol=self.atol, nsteps=200000,
-                                 first_step=abs(t - t_a))
         self._aux.set_initial_value(s_a, t_a)
         return checked_integrate(self._aux, t).tolist()
 

@@ -58,8 +58,12 @@ ky = -eps_d * (qd + hv) + eps_l * (qc + hu)
 def quadratic_kernel(eps_d, eps_l, wind=0.0, second_order=True):
     """The Kernel of the quadratic law (in a wind); ``second_order=False`` leaves
     out the second derivatives (the search then brackets)."""
+    sources = (_FORCE, _JET1, _JET2 if second_order else None)
+    if wind == 0.0:                  # calm air: r is u itself, one subtraction less per call
+        sources = tuple(None if x is None else x.replace("r = u - wind\n", "r = u\n")
+                        for x in sources)
     return Kernel((("eps_d", eps_d), ("eps_l", eps_l), ("wind", wind), ("sqrt", math.sqrt)),
-                  (_FORCE, _JET1, _JET2 if second_order else None))
+                  sources)
 
 
 @functools.lru_cache(maxsize=64)
