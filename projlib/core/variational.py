@@ -327,7 +327,7 @@ def _owner(cls, name):
     return next(c for c in cls.__mro__ if name in c.__dict__)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _kernel_holds(cls):
     """False when a subclass redefines the force law below the class whose
     ``kernel`` it inherits (its own acceleration must be integrated)."""
