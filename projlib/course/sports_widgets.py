@@ -153,7 +153,7 @@ def runup_tradeoff(shot, angles_deg=None):
     ax = fig.add_subplot()
     ax.plot(angles, fixed, color=_GREY, lw=1.8, label=f"same speed {shot.speed} m/s at every angle")
     ax.plot(angles, traded, color=_RED, lw=1.8,
-            label=f"speed falls with angle (Eq. 18, γ = {gamma:g})")
+            label=f"speed falls with angle (Eq. 18, γ = {gamma:.1f})")
     best = []
     for curve in (fixed, traded):
         i = int(np.argmax(curve))
