@@ -1,0 +1,299 @@
+"""Run one untrusted program (a student's notebook) in a bubblewrap sandbox.
+
+:func:`run` starts ``argv`` under Debian's ``bwrap`` as the unprivileged user nobody
+(uid/gid 65534 on the host, not only inside: see below), with
+
+* a read-only view of the whole system (``--ro-bind / /``), the interpreter and its
+  environment included;
+* a private ``/tmp`` (a small tmpfs), private ``/run``, ``/proc`` and ``/dev``;
+* ``workdir`` (a fresh scratch copy the caller made) bound writable at :data:`WORKDIR`, the
+  only writable place besides ``/tmp``;
+* every path in ``hide`` (and :data:`ALWAYS_HIDDEN`) covered by an empty tmpfs: the course
+  directory, the gradebook, other submissions, the instructor's home;
+* no network (a new, empty network namespace: not even the host's 127.0.0.1), and new pid,
+  ipc, uts and cgroup namespaces: the program sees only its own processes, and all of them
+  are killed when the sandbox's init dies (``--die-with-parent``, ``--new-session``);
+* limits on CPU time, address space, process count and file size (``setrlimit`` on the bwrap
+  process, inherited), and a wall-clock limit enforced here (the whole sandbox is killed).
+
+Why not ``bwrap --unshare-user --uid 65534``: started as root, that maps the sandbox's uid
+65534 to the host's uid 0, so the "nobody" inside owns every root-owned file (it reads
+``/etc/shadow``).  Here bwrap runs as root without a user namespace, sets up the mounts, and
+``setpriv`` switches to the host's uid 65534 (no groups, no capabilities, empty bounding set,
+``no_new_privs``) before the program starts.  Directories nobody may not enter (``/root``
+holding a pyenv interpreter) are replaced by an empty tmpfs with only the interpreter's
+installation bound back, read-only.
+
+Needs root, ``bwrap`` and ``setpriv`` (util-linux); :func:`available` says whether they work.
+The standard library only.
+"""
+import dataclasses
+import json
+import os
+import resource
+import select
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from ..errors import ProjlibError
+
+__all__ = ["available", "run", "Result", "SandboxUnavailable", "WORKDIR", "ALWAYS_HIDDEN",
+           "NOBODY", "OUTPUT_CAP"]
+
+#: The sandbox's uid and gid (the host's nobody/nogroup).
+NOBODY = 65534
+#: Where ``workdir`` appears inside the sandbox (also HOME and the current directory).  Not
+#: ``/work``: a mount there would cover an environment installed under the host's /work.
+WORKDIR = "/tmp/work"
+#: Hidden in every sandbox (in addition to ``hide``); those that exist.
+ALWAYS_HIDDEN = ("/root", "/home", "/run", "/var/tmp")
+#: Bytes of stdout and of stderr kept in a :class:`Result`.
+OUTPUT_CAP = 2**20
+#: The private /tmp's size.
+TMP_BYTES = 64 * 2**20
+#: Grace after SIGKILL for the sandbox's processes to be gone, in seconds.
+REAP_SECONDS = 5.0
+INSTALL_HINT = ("install Debian's bubblewrap (apt-get install bubblewrap; setpriv comes with "
+                "util-linux) and run as root; without a sandbox grading refuses to run student "
+                "code unless --unsafe-no-sandbox is given")
+
+
+class SandboxUnavailable(ProjlibError):
+    """No working bubblewrap sandbox here: the message says what to install."""
+
+    def __init__(self, why=""):
+        super().__init__(f"no sandbox for student code{': ' + why if why else ''}; "
+                         + INSTALL_HINT)
+
+
+@dataclasses.dataclass(frozen=True)
+class Result:
+    """How a sandboxed run ended.
+
+    ``reason`` is None for a normal exit (whatever the return code), else ``"time limit"``
+    (the wall clock: killed here), ``"cpu limit"``, ``"memory limit"`` (a MemoryError, or
+    killed by a signal the address-space limit causes), ``"output limit"`` (a file or the
+    output grew past the file-size limit), ``"killed"`` (SIGKILL from elsewhere) or
+    ``"signal N"``.  ``stdout`` and ``stderr`` are the first :data:`OUTPUT_CAP` bytes;
+    ``truncated`` says whether either was longer.  ``wall`` is in seconds.
+    """
+
+    returncode: int
+    stdout: bytes
+    stderr: bytes
+    reason: str | None
+    wall: float
+    truncated: bool = False
+
+
+def _tools():
+    """(bwrap, setpriv) paths, or a reason string why not."""
+    bwrap, setpriv = shutil.which("bwrap"), shutil.which("setpriv")
+    if not bwrap:
+        return "bwrap is not on PATH"
+    if not setpriv:
+        return "setpriv is not on PATH"
+    if os.geteuid() != 0:
+        return "the sandbox is set up as root (bwrap without a user namespace)"
+    return bwrap, setpriv
+
+
+_AVAILABLE = {}
+
+
+def why_unavailable():
+    """'' when :func:`run` works here, else the reason (cached)."""
+    if "why" not in _AVAILABLE:
+        _AVAILABLE["why"] = _probe()
+    return _AVAILABLE["why"]
+
+
+def _probe():
+    tools = _tools()
+    if isinstance(tools, str):
+        return tools
+    with tempfile.TemporaryDirectory() as scratch:
+        try:
+            result = run(["true"], workdir=scratch, timeout=20.0)
+        except (OSError, SandboxUnavailable) as exc:
+            return f"bwrap failed to start: {exc}"
+    if result.returncode != 0:
+        tail = result.stderr.decode(errors="replace").strip()[-300:]
+        return f"a sandboxed `true` failed ({result.returncode}): {tail}"
+    return ""
+
+
+def available():
+    """Whether bwrap (and setpriv) are here and a sandboxed ``true`` succeeds (cached)."""
+    return not why_unavailable()
+
+
+def _interpreter_paths():
+    """The real paths of the running interpreter's installation and environment."""
+    paths = {sys.prefix, sys.base_prefix, sys.exec_prefix, sys.base_exec_prefix,
+             str(Path(os.path.realpath(sys.executable)).parents[1])}
+    return sorted({os.path.realpath(p) for p in paths})
+
+
+def _closed_ancestors(path):
+    """Ancestors of ``path`` (not /) that others may not enter."""
+    closed = []
+    for parent in reversed(Path(path).parents[:-1]):
+        if not os.stat(parent).st_mode & 0o001:
+            closed.append(str(parent))
+    return closed
+
+
+def _below(path, roots):
+    return any(path == r or path.startswith(r.rstrip("/") + "/") for r in roots)
+
+
+def _mounts(workdir, hide):
+    """bwrap's filesystem arguments: the read-only system, the hidden paths, the interpreter
+    bound back where a hidden or closed directory covered it, the workdir."""
+    hidden = {os.path.realpath(p) for p in (*ALWAYS_HIDDEN, *hide)}
+    hidden = {p for p in hidden if os.path.isdir(p)}
+    keep = _interpreter_paths()
+    for path in keep:
+        hidden.update(_closed_ancestors(path))
+    args = ["--ro-bind", "/", "/", "--proc", "/proc", "--dev", "/dev",
+            "--size", str(TMP_BYTES), "--perms", "1777", "--tmpfs", "/tmp"]
+    for path in sorted(hidden, key=lambda p: (p.count("/"), p)):
+        args += ["--tmpfs", path]
+    for path in keep:
+        if _below(path, hidden):
+            args += ["--ro-bind", path, path]
+    return args + ["--bind", os.fspath(workdir), WORKDIR, "--chdir", WORKDIR]
+
+
+def command(argv, *, workdir, hide=(), info_fd=None):
+    """The full command line: bwrap (mounts, namespaces) then setpriv (become nobody)."""
+    tools = _tools()
+    if isinstance(tools, str):
+        raise SandboxUnavailable(tools)
+    bwrap, setpriv = tools
+    info = ["--info-fd", str(info_fd)] if info_fd is not None else []
+    return [bwrap, *_mounts(workdir, hide),
+            "--unshare-ipc", "--unshare-pid", "--unshare-net", "--unshare-uts",
+            "--unshare-cgroup-try", "--hostname", "sandbox",
+            "--die-with-parent", "--new-session", *info,
+            "--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID", "--cap-add", "CAP_SETPCAP",
+            "--", setpriv, f"--reuid={NOBODY}", f"--regid={NOBODY}", "--clear-groups",
+            "--inh-caps=-all", "--bounding-set=-all", "--no-new-privs",
+            "--", *map(os.fspath, argv)]
+
+
+def _environment(env):
+    base = {"PATH": f"{Path(sys.executable).parent}:/usr/local/bin:/usr/bin:/bin",
+            "HOME": WORKDIR, "LANG": "C.UTF-8", "TMPDIR": "/tmp",
+            "PYTHONDONTWRITEBYTECODE": "1"}
+    return {**base, **(env or {})}
+
+
+def _give_to_nobody(workdir):
+    """The scratch copy belongs to nobody (it is the sandbox's only writable directory)."""
+    os.chown(workdir, NOBODY, NOBODY)
+    os.chmod(workdir, 0o700)
+    for root, dirs, files in os.walk(workdir):
+        for name in dirs + files:
+            os.chown(os.path.join(root, name), NOBODY, NOBODY, follow_symlinks=False)
+
+
+def _limiter(cpu_seconds, memory_bytes, max_processes, file_bytes):
+    """A preexec_fn setting the limits on bwrap (root, so not bound by RLIMIT_NPROC itself);
+    setpriv and the program inherit them, and RLIMIT_NPROC then counts nobody's processes."""
+    def limit():
+        resource.setrlimit(resource.RLIMIT_CPU, (cpu_seconds, cpu_seconds + 1))
+        resource.setrlimit(resource.RLIMIT_AS, (memory_bytes, memory_bytes))
+        resource.setrlimit(resource.RLIMIT_NPROC, (max_processes, max_processes))
+        resource.setrlimit(resource.RLIMIT_FSIZE, (file_bytes, file_bytes))
+        resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+    return limit
+
+
+def _read_info(fd):
+    """bwrap's --info-fd JSON (the sandbox init's host pid), {} if bwrap wrote none."""
+    chunks = []
+    with os.fdopen(fd, "rb") as pipe:
+        while chunk := pipe.read(4096):
+            chunks.append(chunk)
+    try:
+        return json.loads(b"".join(chunks) or b"{}")
+    except ValueError:
+        return {}
+
+
+def _await_gone(pid):
+    """Wait (bounded) until the sandbox's init, and with it every process inside, is gone."""
+    try:
+        pidfd = os.pidfd_open(pid)
+    except (OSError, AttributeError):
+        return
+    try:
+        select.select([pidfd], [], [], REAP_SECONDS)
+    finally:
+        os.close(pidfd)
+
+
+def _reason(returncode, stderr, timed_out):
+    if timed_out:
+        return "time limit"
+    signum = returncode - 128 if returncode > 128 else -returncode if returncode < 0 else 0
+    if signum == 0:
+        last = stderr.rstrip().rsplit(b"\n", 1)[-1]
+        return "memory limit" if returncode and last.startswith(b"MemoryError") else None
+    names = {signal.SIGXCPU: "cpu limit", signal.SIGXFSZ: "output limit",
+             signal.SIGKILL: "killed", signal.SIGSEGV: "memory limit"}
+    return names.get(signum, f"signal {signum}")
+
+
+def _take(stream):
+    stream.seek(0)
+    data = stream.read(OUTPUT_CAP + 1)
+    return data[:OUTPUT_CAP], len(data) > OUTPUT_CAP
+
+
+def run(argv, *, workdir, hide=(), timeout=60.0, cpu_seconds=60, memory_bytes=2 * 2**30,
+        max_processes=64, file_bytes=64 * 2**20, env=None):
+    """Run ``argv`` in the sandbox with ``workdir`` (given to nobody) as its writable
+    :data:`WORKDIR`; kill everything inside after ``timeout`` wall seconds.
+
+    Returns a :class:`Result`; raises :class:`SandboxUnavailable` without bwrap/setpriv/root.
+    """
+    info_read, info_write = os.pipe()
+    cmd = command(argv, workdir=workdir, hide=hide, info_fd=info_write)
+    _give_to_nobody(workdir)
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        start = time.monotonic()
+        try:
+            proc = subprocess.Popen(
+                cmd, stdin=subprocess.DEVNULL, stdout=out, stderr=err, cwd="/",
+                env=_environment(env), pass_fds=(info_write,), start_new_session=True,
+                preexec_fn=_limiter(cpu_seconds, memory_bytes, max_processes, file_bytes))
+        finally:
+            os.close(info_write)
+        info = _read_info(info_read)
+        timed_out = _wait(proc, timeout)
+        if "child-pid" in info:
+            _await_gone(info["child-pid"])
+        wall = time.monotonic() - start
+        stdout, cut_out = _take(out)
+        stderr, cut_err = _take(err)
+    return Result(proc.returncode, stdout, stderr, _reason(proc.returncode, stderr, timed_out),
+                  wall, cut_out or cut_err)
+
+
+def _wait(proc, timeout):
+    """Wait for bwrap; past ``timeout`` kill its process group (the sandbox dies with it)."""
+    try:
+        proc.wait(timeout=timeout)
+        return False
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+        return True
