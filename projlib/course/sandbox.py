@@ -9,7 +9,8 @@
 * ``workdir`` (a fresh scratch copy the caller made) bound writable at :data:`WORKDIR`, the
   only writable place besides ``/tmp``;
 * every path in ``hide`` (and :data:`ALWAYS_HIDDEN`) covered by an empty tmpfs: the course
-  directory, the gradebook, other submissions, the instructor's home;
+  directory, the gradebook, other submissions, the answer keys (paths that do not exist are
+  skipped; a hidden path containing the interpreter's installation gets it bound back);
 * no network (a new, empty network namespace: not even the host's 127.0.0.1), and new pid,
   ipc, uts and cgroup namespaces: the program sees only its own processes, and all of them
   are killed when the sandbox's init dies (``--die-with-parent``, ``--new-session``);
@@ -51,7 +52,7 @@ NOBODY = 65534
 #: ``/work``: a mount there would cover an environment installed under the host's /work.
 WORKDIR = "/tmp/work"
 #: Hidden in every sandbox (in addition to ``hide``); those that exist.
-ALWAYS_HIDDEN = ("/root", "/home", "/run", "/var/tmp")
+ALWAYS_HIDDEN = ("/root", "/home", "/run")
 #: Bytes of stdout and of stderr kept in a :class:`Result`.
 OUTPUT_CAP = 2**20
 #: The private /tmp's size.
@@ -266,7 +267,12 @@ def run(argv, *, workdir, hide=(), timeout=60.0, cpu_seconds=60, memory_bytes=2 
     Returns a :class:`Result`; raises :class:`SandboxUnavailable` without bwrap/setpriv/root.
     """
     info_read, info_write = os.pipe()
-    cmd = command(argv, workdir=workdir, hide=hide, info_fd=info_write)
+    try:
+        cmd = command(argv, workdir=workdir, hide=hide, info_fd=info_write)
+    except SandboxUnavailable:
+        os.close(info_read)
+        os.close(info_write)
+        raise
     _give_to_nobody(workdir)
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         start = time.monotonic()
