@@ -23,7 +23,10 @@ from projlib.course import sandbox
 from projlib.errors import ProjlibError
 
 ROOT = Path(__file__).resolve().parents[1]
-SKIPPED_DIRS = {".git", "__pycache__", ".pytest_cache", ".hypothesis", ".ipynb_checkpoints"}
+# not hashed: git's own files, caches, and a venv in the tree (its projlib files are hashed
+# by _site_digest; all of it would be slow)
+SKIPPED_DIRS = {".git", "__pycache__", ".pytest_cache", ".hypothesis", ".ipynb_checkpoints",
+                ".venv", "build", ".home"}
 SLEEP_MARKER = "31.4159"
 
 
@@ -276,3 +279,15 @@ def test_output_is_capped(guarded, tmp_path):
 def test_numpy_imports_from_the_read_only_environment(guarded, tmp_path):
     verdict, result = attack(tmp_path, "import numpy; print(numpy.ones(3).sum())")
     assert verdict.startswith("3.0"), (verdict, result.stderr[-500:])
+
+
+def test_hiding_the_directory_around_the_environment_keeps_the_environment(guarded, tmp_path):
+    """The instructor's checkout holding the venv is hidden, the venv itself bound back."""
+    around = Path(sys.prefix).parent
+    siblings = sorted(p.name for p in around.iterdir() if p.name != Path(sys.prefix).name)
+    verdict, result = attack(tmp_path, f"""
+        import os, numpy
+        print(sorted(os.listdir({str(around)!r})))
+    """, hide=[around])
+    assert verdict == f"[{Path(sys.prefix).name!r}]\nOPEN", (verdict, siblings,
+                                                              result.stderr[-500:])
