@@ -291,3 +291,28 @@ def test_hiding_the_directory_around_the_environment_keeps_the_environment(guard
     """, hide=[around])
     assert verdict == f"[{Path(sys.prefix).name!r}]\nOPEN", (verdict, siblings,
                                                               result.stderr[-500:])
+
+
+def test_no_nested_user_namespace(guarded, tmp_path):
+    """New user namespaces (a root inside, and the kernel's surface behind it) are refused;
+    threads, fork and subprocesses still work (clone3 falls back to clone)."""
+    if sandbox.seccomp_filter() is None:
+        pytest.skip(f"no seccomp filter for {os.uname().machine}")
+    verdict, _ = attack(tmp_path, """
+        import ctypes, subprocess, threading
+        thread = threading.Thread(target=print, args=('thread',))
+        thread.start()
+        thread.join()
+        assert subprocess.run(['true']).returncode == 0
+        assert subprocess.run(['unshare', '-Ur', 'true'], stderr=subprocess.DEVNULL).returncode
+        libc = ctypes.CDLL(None, use_errno=True)
+        if libc.unshare(sandbox_CLONE_NEWUSER) != 0:
+            raise PermissionError(ctypes.get_errno(), 'unshare(CLONE_NEWUSER)')
+    """.replace("sandbox_CLONE_NEWUSER", hex(sandbox.CLONE_NEWUSER)))
+    assert verdict == "thread\nBLOCKED PermissionError [Errno 1] unshare(CLONE_NEWUSER)", verdict
+
+
+def test_the_filter_is_one_program_per_known_machine():
+    assert sandbox.seccomp_filter("sparc") is None
+    for machine in sandbox.SYSCALLS:
+        assert len(sandbox.seccomp_filter(machine)) == 14 * 8

@@ -35,6 +35,7 @@ import resource
 import select
 import shutil
 import signal
+import struct
 import subprocess
 import sys
 import tempfile
@@ -172,13 +173,15 @@ def _mounts(workdir, hide):
     return args + ["--bind", os.fspath(workdir), WORKDIR, "--chdir", WORKDIR]
 
 
-def command(argv, *, workdir, hide=(), info_fd=None):
+def command(argv, *, workdir, hide=(), info_fd=None, seccomp_fd=None):
     """The full command line: bwrap (mounts, namespaces) then setpriv (become nobody)."""
     tools = _tools()
     if isinstance(tools, str):
         raise SandboxUnavailable(tools)
     bwrap, setpriv = tools
     info = ["--info-fd", str(info_fd)] if info_fd is not None else []
+    if seccomp_fd is not None:
+        info += ["--add-seccomp-fd", str(seccomp_fd)]
     return [bwrap, *_mounts(workdir, hide),
             "--unshare-ipc", "--unshare-pid", "--unshare-net", "--unshare-uts",
             "--unshare-cgroup-try", "--hostname", "sandbox",
@@ -187,6 +190,44 @@ def command(argv, *, workdir, hide=(), info_fd=None):
             "--", setpriv, f"--reuid={NOBODY}", f"--regid={NOBODY}", "--clear-groups",
             "--inh-caps=-all", "--bounding-set=-all", "--no-new-privs",
             "--", *map(os.fspath, argv)]
+
+
+#: Per machine: the seccomp audit arch and the numbers of unshare, clone and clone3.
+SYSCALLS = {"x86_64": (0xC000003E, 272, 56, 435), "aarch64": (0xC00000B7, 97, 220, 435)}
+CLONE_NEWUSER = 0x10000000
+
+
+def seccomp_filter(machine=None):
+    """A classic-BPF seccomp program (bytes, for bwrap's --add-seccomp-fd) refusing new user
+    namespaces: ``unshare`` or ``clone`` with CLONE_NEWUSER fail with EPERM, ``clone3``
+    (whose flags BPF cannot read) with ENOSYS, so that the C library falls back to ``clone``;
+    on x86_64 the x32 system calls fail with EPERM; another architecture kills the process.
+    None for a machine not in :data:`SYSCALLS` (then no filter: nested user namespaces stay
+    possible, but they cannot unmount the hiding tmpfs, which the kernel locks)."""
+    machine = machine or os.uname().machine
+    if machine not in SYSCALLS:
+        return None
+    arch, unshare, clone, clone3 = SYSCALLS[machine]
+    ld, jeq, jge, jset, ret = 0x20, 0x15, 0x35, 0x45, 0x06
+    allow, kill = 0x7FFF0000, 0x80000000
+    errno_eperm, errno_enosys = 0x00050000 | 1, 0x00050000 | 38
+    program = [
+        (ld, 0, 0, 4),                  # 0 the architecture
+        (jeq, 0, 11, arch),             # 1 another one: 13
+        (ld, 0, 0, 0),                  # 2 the system call's number
+        (jge, 6, 0, 0x40000000),        # 3 x32 (or out of range): 10
+        (jeq, 7, 0, clone3),            # 4 -> 12
+        (jeq, 2, 0, unshare),           # 5 -> 8
+        (jeq, 1, 0, clone),             # 6 -> 8
+        (ret, 0, 0, allow),             # 7
+        (ld, 0, 0, 16),                 # 8 the low half of the first argument (the flags)
+        (jset, 0, 1, CLONE_NEWUSER),    # 9 -> 10, else 11
+        (ret, 0, 0, errno_eperm),       # 10
+        (ret, 0, 0, allow),             # 11
+        (ret, 0, 0, errno_enosys),      # 12
+        (ret, 0, 0, kill),              # 13
+    ]
+    return b"".join(struct.pack("=HBBI", *instruction) for instruction in program)
 
 
 def _environment(env):
@@ -215,6 +256,17 @@ def _limiter(cpu_seconds, memory_bytes, max_processes, file_bytes):
         resource.setrlimit(resource.RLIMIT_FSIZE, (file_bytes, file_bytes))
         resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
     return limit
+
+
+def _seccomp_pipe():
+    """The read end of a pipe holding :func:`seccomp_filter`'s program, or None."""
+    program = seccomp_filter()
+    if program is None:
+        return None
+    read, write = os.pipe()
+    with os.fdopen(write, "wb") as pipe:
+        pipe.write(program)
+    return read
 
 
 def _read_info(fd):
@@ -266,23 +318,28 @@ def run(argv, *, workdir, hide=(), timeout=60.0, cpu_seconds=60, memory_bytes=2 
 
     Returns a :class:`Result`; raises :class:`SandboxUnavailable` without bwrap/setpriv/root.
     """
-    info_read, info_write = os.pipe()
-    try:
-        cmd = command(argv, workdir=workdir, hide=hide, info_fd=info_write)
-    except SandboxUnavailable:
-        os.close(info_read)
-        os.close(info_write)
-        raise
+    tools = _tools()
+    if isinstance(tools, str):
+        raise SandboxUnavailable(tools)
     _give_to_nobody(workdir)
+    info_read, info_write = os.pipe()
+    seccomp = _seccomp_pipe()
+    passed = (info_write,) if seccomp is None else (info_write, seccomp)
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         start = time.monotonic()
         try:
+            cmd = command(argv, workdir=workdir, hide=hide, info_fd=info_write,
+                          seccomp_fd=seccomp)
             proc = subprocess.Popen(
                 cmd, stdin=subprocess.DEVNULL, stdout=out, stderr=err, cwd="/",
-                env=_environment(env), pass_fds=(info_write,), start_new_session=True,
+                env=_environment(env), pass_fds=passed, start_new_session=True,
                 preexec_fn=_limiter(cpu_seconds, memory_bytes, max_processes, file_bytes))
+        except BaseException:
+            os.close(info_read)
+            raise
         finally:
-            os.close(info_write)
+            for fd in passed:
+                os.close(fd)
         info = _read_info(info_read)
         timed_out = _wait(proc, timeout)
         if "child-pid" in info:
