@@ -14,8 +14,15 @@
 * no network (a new, empty network namespace: not even the host's 127.0.0.1), and new pid,
   ipc, uts and cgroup namespaces: the program sees only its own processes, and all of them
   are killed when the sandbox's init dies (``--die-with-parent``, ``--new-session``);
+* no new user namespaces (a seccomp filter, :func:`seccomp_filter`): no "root" inside a
+  namespace of its own, and none of the kernel surface that would open;
 * limits on CPU time, address space, process count and file size (``setrlimit`` on the bwrap
-  process, inherited), and a wall-clock limit enforced here (the whole sandbox is killed).
+  process, inherited), and a wall-clock limit enforced here (the whole sandbox is killed);
+* only stdin (/dev/null), stdout and stderr (files here, capped) as open descriptors.
+
+RLIMIT_NPROC counts every process of the host's uid 65534: sandboxes run at the same time
+share ``max_processes``.  After a run, ``workdir`` holds whatever the program left (symlinks
+included): read it without following links.
 
 Why not ``bwrap --unshare-user --uid 65534``: started as root, that maps the sandbox's uid
 65534 to the host's uid 0, so the "nobody" inside owns every root-owned file (it reads
