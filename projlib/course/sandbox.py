@@ -174,8 +174,15 @@ def _mounts(workdir, hide):
             "--size", str(TMP_BYTES), "--perms", "1777", "--tmpfs", "/tmp"]
     for path in sorted(hidden, key=lambda p: (p.count("/"), p)):
         args += ["--tmpfs", path]
+    covered = hidden | {"/tmp"}          # a venv may live under /tmp (a CI checkout)
+    made = set()
     for path in keep:
-        if _below(path, hidden):
+        if _below(path, covered):
+            # the directories leading to it, in the covering tmpfs, enterable by nobody
+            for parent in reversed(Path(path).parents[:-1]):
+                if _below(str(parent), covered) and str(parent) not in covered | made:
+                    args += ["--perms", "0755", "--dir", str(parent)]
+                    made.add(str(parent))
             args += ["--ro-bind", path, path]
     return args + ["--bind", os.fspath(workdir), WORKDIR, "--chdir", WORKDIR]
 
