@@ -1,0 +1,344 @@
+"""The grader's file handling: finding hand-ins (grading.submissions), on files made in
+tmp_path."""
+import json
+import os
+import re
+from pathlib import Path
+
+import pytest
+
+from projlib.course.grading import submissions
+from projlib.course.grading.submissions import (
+    NotANotebook,
+    Rejected,
+    Submission,
+    find_submissions,
+    read_notebook,
+)
+from projlib.errors import ParameterError
+
+KNOWN = {"01_vacuum", "02_drag", "03_lift"}
+NOTEBOOK = {"nbformat": 4, "nbformat_minor": 5, "metadata": {},
+            "cells": [{"cell_type": "code", "metadata": {}, "source": ["x = 1\n", "y = 2"],
+                       "outputs": [], "execution_count": None},
+                      {"cell_type": "markdown", "source": "# Title"}]}
+
+
+def touch(path, mtime=1_700_000_000, text=None):
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(NOTEBOOK) if text is None else text, encoding="utf-8")
+    os.utime(path, (mtime, mtime))
+    return path
+
+
+def found(paths, known=KNOWN):
+    subs, rejected = find_submissions(paths, known)
+    return [(s.student, s.student_id, s.assignment, s.path.name) for s in subs], rejected
+
+
+# ------------------------------------------------------------------- layouts
+def test_student_folder_and_nbgrader_layouts(tmp_path):
+    touch(tmp_path / "submitted" / "alice" / "01_vacuum.ipynb")
+    touch(tmp_path / "submitted" / "bob" / "02_drag" / "02_drag.ipynb")
+    subs, rejected = found([tmp_path / "submitted"])
+    assert subs == [("alice", "alice", "01_vacuum", "01_vacuum.ipynb"),
+                    ("bob", "bob", "02_drag", "02_drag.ipynb")]
+    assert rejected == []
+
+
+def test_a_file_given_directly_takes_its_folder_as_the_student(tmp_path, monkeypatch):
+    path = touch(tmp_path / "carol" / "03_lift.ipynb")
+    subs, rejected = find_submissions([path], KNOWN)
+    assert subs == [Submission("carol", "carol", "03_lift", path)]
+    monkeypatch.chdir(tmp_path / "carol")                  # a relative path: still carol
+    subs, _ = find_submissions(["03_lift.ipynb"], KNOWN)
+    assert [s.student for s in subs] == ["carol"]
+    assert subs[0].path.is_absolute()
+
+
+@pytest.mark.parametrize("name", ["01_vacuum (1).ipynb", "01_vacuum-2.ipynb",
+                                  "01_vacuum copy.ipynb", "Copy of 01_vacuum.ipynb",
+                                  "01_vacuum.IPYNB"])
+def test_browser_re_downloads_are_recognised(tmp_path, name):
+    touch(tmp_path / "dave" / name)
+    assert found([tmp_path])[0] == [("dave", "dave", "01_vacuum", name)]
+
+
+def test_moodle_flat_download_takes_the_student_from_the_prefix(tmp_path):
+    touch(tmp_path / "dl" / "Lastname_Firstname_12345_01_vacuum.ipynb")
+    touch(tmp_path / "dl" / "Other_Person_67890_01_vacuum.ipynb")
+    subs, rejected = found([tmp_path / "dl"])
+    assert subs == [("Lastname_Firstname_12345", "12345", "01_vacuum",
+                     "Lastname_Firstname_12345_01_vacuum.ipynb"),
+                    ("Other_Person_67890", "67890", "01_vacuum",
+                     "Other_Person_67890_01_vacuum.ipynb")]
+    assert rejected == []
+
+
+def test_canvas_download_drops_late_and_the_submission_number(tmp_path):
+    touch(tmp_path / "lastnamefirstname_12345_678901_01_vacuum.ipynb")
+    touch(tmp_path / "lastnamefirstname_LATE_12345_999999_02_drag.ipynb")
+    touch(tmp_path / "latecomer_55555_111111_03_lift-1.ipynb")
+    subs, _ = found([tmp_path])
+    # one student string for both assignments: one gradebook row
+    assert subs == [("lastnamefirstname_12345", "12345", "01_vacuum",
+                     "lastnamefirstname_12345_678901_01_vacuum.ipynb"),
+                    ("lastnamefirstname_12345", "12345", "02_drag",
+                     "lastnamefirstname_LATE_12345_999999_02_drag.ipynb"),
+                    ("latecomer_55555", "55555", "03_lift",
+                     "latecomer_55555_111111_03_lift-1.ipynb")]
+
+
+def test_moodle_folders_strip_the_assignsubmission_suffix(tmp_path):
+    touch(tmp_path / "Firstname Lastname_12345_assignsubmission_file_" / "01_vacuum.ipynb")
+    subs, _ = found([tmp_path])
+    assert subs == [("Firstname Lastname_12345", "12345", "01_vacuum", "01_vacuum.ipynb")]
+
+
+def test_the_name_must_be_a_whole_token(tmp_path):
+    touch(tmp_path / "eve" / "101_vacuum.ipynb")
+    touch(tmp_path / "eve" / "01_vacuumx.ipynb")
+    touch(tmp_path / "eve" / "x01_vacuum.ipynb")
+    subs, rejected = found([tmp_path])
+    assert subs == []
+    assert [r.path.name for r in rejected] == ["01_vacuumx.ipynb", "101_vacuum.ipynb",
+                                               "x01_vacuum.ipynb"]
+    assert all(r.assignment == "" and r.student == "eve" for r in rejected)
+    assert rejected[0].reason.startswith("not an exercise notebook of this course")
+    assert "01_vacuum, 02_drag" in rejected[0].reason
+
+
+def test_the_longest_known_name_wins(tmp_path):
+    touch(tmp_path / "fay" / "01_vacuum_bonus.ipynb")
+    subs, _ = found([tmp_path], {"01_vacuum", "01_vacuum_bonus"})
+    assert [s[2] for s in subs] == ["01_vacuum_bonus"]
+
+
+def test_a_repeated_name_takes_the_first(tmp_path):
+    touch(tmp_path / "gil" / "01_vacuum-01_vacuum.ipynb")
+    assert found([tmp_path])[0] == [("gil", "gil", "01_vacuum", "01_vacuum-01_vacuum.ipynb")]
+
+
+def test_a_name_with_two_exercises_is_rejected(tmp_path):
+    touch(tmp_path / "gus" / "01_vacuum_02_drag.ipynb")
+    subs, rejected = found([tmp_path])
+    assert subs == []
+    assert "more than one exercise (01_vacuum, 02_drag)" in rejected[0].reason
+
+
+def test_unicode_names_are_kept_and_unsafe_characters_replaced(tmp_path):
+    touch(tmp_path / "Jörg Müller" / "01_vacuum.ipynb")
+    touch(tmp_path / "dl" / "Ødegård_Åse_54321_02_drag.ipynb")
+    touch(tmp_path / "dl" / "bad\\name\x07_03_lift.ipynb")
+    subs, _ = found([tmp_path])
+    assert ("Jörg Müller", "Jörg Müller", "01_vacuum", "01_vacuum.ipynb") in subs
+    assert ("Ødegård_Åse_54321", "54321", "02_drag", "Ødegård_Åse_54321_02_drag.ipynb") in subs
+    odd = [s[0] for s in subs if s[2] == "03_lift"]
+    assert odd == ["bad_name_"]
+
+
+def test_a_student_string_is_never_empty_or_dot_dot(tmp_path):
+    touch(tmp_path / ".." / "01_vacuum.ipynb")            # tmp_path's parent: not scanned
+    touch(tmp_path / "x" / "--_01_vacuum.ipynb")
+    subs, _ = find_submissions([tmp_path / "x" / "--_01_vacuum.ipynb"], KNOWN)
+    assert subs[0].student == "x"                          # separators only: the folder
+    root_like = touch(tmp_path / "y" / "01_vacuum" / "01_vacuum.ipynb")
+    subs, _ = find_submissions([root_like], KNOWN)
+    assert subs[0].student == "y"
+
+
+# ------------------------------------------------------------------- duplicates
+def test_the_newest_of_two_files_is_graded_with_a_note(tmp_path):
+    old = touch(tmp_path / "hal" / "01_vacuum.ipynb", mtime=1_700_000_000)
+    new = touch(tmp_path / "hal" / "01_vacuum (1).ipynb", mtime=1_700_000_100)
+    subs, rejected = find_submissions([tmp_path], KNOWN)
+    assert rejected == []
+    assert [s.path for s in subs] == [new]
+    assert subs[0].note == "2 files handed in; graded the newest, 01_vacuum (1).ipynb"
+    os.utime(old, (1_700_000_200, 1_700_000_200))
+    subs, _ = find_submissions([tmp_path], KNOWN)
+    assert [s.path for s in subs] == [old]
+    assert subs[0].note.endswith("graded the newest, 01_vacuum.ipynb")
+
+
+def test_equal_times_take_the_name_sorting_last(tmp_path):
+    for name in ("01_vacuum-2.ipynb", "01_vacuum-10.ipynb", "01_vacuum.ipynb"):
+        touch(tmp_path / "ivy" / name, mtime=1_700_000_000)
+    subs, _ = find_submissions([tmp_path], KNOWN)
+    assert subs[0].path.name == "01_vacuum.ipynb"
+    assert subs[0].note.startswith("3 files handed in")
+
+
+def test_a_file_given_twice_counts_once(tmp_path):
+    path = touch(tmp_path / "jan" / "01_vacuum.ipynb")
+    subs, _ = find_submissions([tmp_path, path, tmp_path / "jan"], KNOWN)
+    assert len(subs) == 1 and subs[0].note == ""
+
+
+# ------------------------------------------------------------------- bad files
+def test_symlinks_are_never_followed(tmp_path):
+    secret = touch(tmp_path / "outside" / "01_vacuum.ipynb")
+    (tmp_path / "sub" / "kim").mkdir(parents=True)
+    link = tmp_path / "sub" / "kim" / "01_vacuum.ipynb"
+    link.symlink_to("/etc/passwd")
+    (tmp_path / "sub" / "lee").symlink_to(secret.parent, target_is_directory=True)
+    subs, rejected = find_submissions([tmp_path / "sub"], KNOWN)
+    assert subs == []                                      # lee's linked folder not entered
+    assert rejected == [Rejected("kim", "kim", "01_vacuum", link,
+                                 "not a regular file (a symbolic link)")]
+    subs, rejected = find_submissions([link], KNOWN)      # given directly: Rejected too
+    assert subs == [] and rejected[0].reason.startswith("not a regular file")
+    dangling = tmp_path / "sub" / "kim" / "02_drag.ipynb"
+    dangling.symlink_to(tmp_path / "nowhere")
+    subs, rejected = find_submissions([dangling], KNOWN)
+    assert [r.reason for r in rejected] == ["not a regular file (a symbolic link)"]
+
+
+def test_junk_in_a_folder_is_ignored(tmp_path):
+    touch(tmp_path / "mo" / "01_vacuum.ipynb")
+    touch(tmp_path / "mo" / ".ipynb_checkpoints" / "01_vacuum-checkpoint.ipynb")
+    touch(tmp_path / "mo" / ".hidden" / "02_drag.ipynb")
+    touch(tmp_path / "mo" / "._02_drag.ipynb")              # macOS resource fork
+    touch(tmp_path / "__MACOSX" / "mo" / "02_drag.ipynb")
+    touch(tmp_path / "mo" / "01_vacuum.py", text="print(1)")
+    touch(tmp_path / "mo" / "notes.txt", text="hello")
+    (tmp_path / "mo" / "empty").mkdir()
+    os.mkfifo(tmp_path / "mo" / "03_lift.ipynb")
+    subs, rejected = found([tmp_path])
+    assert subs == [("mo", "mo", "01_vacuum", "01_vacuum.ipynb")]
+    assert [(r.assignment, r.reason) for r in rejected] == [("03_lift", "not a regular file")]
+
+
+def test_a_deep_folder_tree_is_searched_without_recursion(tmp_path):
+    deep = tmp_path / "deep"
+    deep.mkdir()
+    chain = [deep]
+    for _ in range(1100):                                  # deeper than the recursion limit
+        chain.append(chain[-1] / "d")
+        chain[-1].mkdir()
+    notebook = touch(chain[-1] / "pat" / "01_vacuum.ipynb")
+    try:
+        assert found([deep])[0] == [("pat", "pat", "01_vacuum", "01_vacuum.ipynb")]
+    finally:                                               # shutil.rmtree recurses: too deep
+        notebook.unlink()
+        notebook.parent.rmdir()
+        for folder in reversed(chain):
+            folder.rmdir()
+
+
+def test_a_non_notebook_given_explicitly_is_rejected(tmp_path):
+    path = touch(tmp_path / "ned" / "01_vacuum.py", text="x = 1")
+    subs, rejected = find_submissions([path], KNOWN)
+    assert subs == []
+    assert rejected == [Rejected("ned", "ned", "01_vacuum", path, "not a notebook (.ipynb)")]
+
+
+def test_results_are_sorted_by_student_and_assignment(tmp_path):
+    for student in ("zoe", "amy", "Bea"):
+        for name in ("03_lift", "01_vacuum"):
+            touch(tmp_path / student / f"{name}.ipynb")
+    subs, _ = found([tmp_path])
+    assert [(s[0], s[2]) for s in subs] == [
+        ("Bea", "01_vacuum"), ("Bea", "03_lift"), ("amy", "01_vacuum"), ("amy", "03_lift"),
+        ("zoe", "01_vacuum"), ("zoe", "03_lift")]
+
+
+@pytest.mark.parametrize("paths", [[], ()])
+def test_no_paths_is_an_instructor_mistake(paths):
+    with pytest.raises(ParameterError, match="no submissions"):
+        find_submissions(paths, KNOWN)
+
+
+def test_a_missing_path_is_an_instructor_mistake(tmp_path):
+    touch(tmp_path / "ok" / "01_vacuum.ipynb")
+    with pytest.raises(ParameterError, match="does not exist.*nope"):
+        find_submissions([tmp_path / "ok", tmp_path / "nope"], KNOWN)
+    with pytest.raises(ParameterError, match="at least one assignment"):
+        find_submissions([tmp_path], set())
+
+
+def test_a_single_path_string_is_one_path(tmp_path):
+    touch(tmp_path / "oz" / "01_vacuum.ipynb")
+    subs, _ = find_submissions(str(tmp_path), KNOWN)
+    assert [s.student for s in subs] == ["oz"]
+
+
+# ------------------------------------------------------------------- read_notebook
+def test_read_notebook_normalises_sources_and_metadata(tmp_path):
+    nb = read_notebook(touch(tmp_path / "01_vacuum.ipynb"))
+    assert [c["source"] for c in nb["cells"]] == ["x = 1\ny = 2", "# Title"]
+    assert nb["cells"][1]["metadata"] == {} and nb["metadata"] == {}
+
+
+def test_read_notebook_accepts_a_byte_order_mark(tmp_path):
+    path = tmp_path / "a.ipynb"
+    path.write_bytes(b"\xef\xbb\xbf" + json.dumps(NOTEBOOK).encode())
+    assert read_notebook(path)["nbformat"] == 4
+
+
+def reason(path, **kw):
+    with pytest.raises(NotANotebook) as info:
+        read_notebook(path, **kw)
+    return str(info.value)
+
+
+def test_read_notebook_refuses_links_and_special_files(tmp_path):
+    target = touch(tmp_path / "real.ipynb")
+    link = tmp_path / "link.ipynb"
+    link.symlink_to(target)
+    assert reason(link) == "not a regular file (a symbolic link)"
+    os.mkfifo(tmp_path / "fifo.ipynb")                     # must not hang
+    assert reason(tmp_path / "fifo.ipynb") == "not a regular file"
+    assert reason(tmp_path) == "not a regular file"
+    assert reason(tmp_path / "missing.ipynb").startswith("cannot read the file")
+
+
+def test_read_notebook_caps_the_size(tmp_path):
+    path = touch(tmp_path / "big.ipynb")
+    size = path.stat().st_size
+    assert reason(path, max_bytes=100) == f"too large: {size} bytes, limit 100 bytes"
+    assert read_notebook(path, max_bytes=size)["nbformat"] == 4
+    huge = tmp_path / "huge.ipynb"
+    with open(huge, "wb") as f:
+        f.truncate(25 * 2**20)                             # sparse: cheap
+    assert reason(huge) == "too large: 25.0 MB, limit 20.0 MB"
+
+
+@pytest.mark.parametrize("text, expected", [
+    ('{"cells": [}', r"not a notebook \(not valid JSON: .* at line 1\)"),
+    ('{\n"nbformat": 4,\n"cells": [\n', r"not valid JSON: .* at line 4"),
+    ("", r"not valid JSON"),
+    ("[" * 100_000 + "]" * 100_000, r"nested too deeply"),
+    ("[1, 2]", r"no notebook object"),
+    ('{"nbformat": 3, "worksheets": []}', r"not an nbformat 4 notebook \(nbformat 3\)"),
+    ('{"cells": []}', r"nbformat none"),
+    ('{"nbformat": "4", "cells": []}', r"nbformat '4'"),
+    ('{"nbformat": 4}', r"no list of cells"),
+    ('{"nbformat": 4, "cells": {}}', r"no list of cells"),
+    ('{"nbformat": 4, "cells": [1]}', r"cell 1 is not a cell"),
+    ('{"nbformat": 4, "cells": [{"cell_type": "heading", "source": ""}]}',
+     r"cell 1 is not a code, markdown or raw cell"),
+    ('{"nbformat": 4, "cells": [{"cell_type": "raw", "source": ""}, '
+     '{"cell_type": "code", "source": ["a", 1]}]}', r"cell 2 has no text source"),
+    ('{"nbformat": 4, "cells": [{"cell_type": "code"}]}', r"cell 1 has no text source"),
+    ('{"nbformat": 4, "metadata": [], "cells": []}', r"metadata is not a mapping"),
+    ('{"nbformat": 4, "cells": [{"cell_type": "code", "source": "", "metadata": 1}]}',
+     r"cell 1: metadata is not a mapping"),
+])
+def test_read_notebook_gives_a_short_reason(tmp_path, text, expected):
+    path = tmp_path / "nb.ipynb"
+    path.write_text(text, encoding="utf-8")
+    assert re.search(expected, reason(path))
+
+
+def test_read_notebook_refuses_other_encodings(tmp_path):
+    path = tmp_path / "latin.ipynb"
+    path.write_bytes('{"nbformat": 4, "cells": [], "x": "é"}'.encode("latin-1"))
+    assert reason(path) == "not a notebook (not UTF-8 text)"
+
+
+def test_the_module_uses_only_the_standard_library():
+    source = Path(submissions.__file__).read_text(encoding="utf-8")
+    imports = set(re.findall(r"^(?:from|import) (\S+)", source, re.M))
+    assert imports <= {"json", "os", "re", "stat", "dataclasses", "pathlib", "...errors"}
