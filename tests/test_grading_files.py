@@ -1,13 +1,22 @@
-"""The grader's file handling: finding hand-ins (grading.submissions), on files made in
-tmp_path."""
+"""The grader's file handling: finding hand-ins (grading.submissions) and writing the CSV
+gradebooks and HTML feedback (grading.reports), on files made in tmp_path."""
+import csv
 import json
 import os
 import re
+from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
 
-from projlib.course.grading import submissions
+from projlib.course.grading import reports, submissions
+from projlib.course.grading.reports import (
+    LONG_FIELDS,
+    safe_name,
+    write_feedback,
+    write_gradebook,
+    write_long,
+)
 from projlib.course.grading.submissions import (
     NotANotebook,
     Rejected,
@@ -338,7 +347,166 @@ def test_read_notebook_refuses_other_encodings(tmp_path):
     assert reason(path) == "not a notebook (not UTF-8 text)"
 
 
-def test_the_module_uses_only_the_standard_library():
-    source = Path(submissions.__file__).read_text(encoding="utf-8")
-    imports = set(re.findall(r"^(?:from|import) (\S+)", source, re.M))
-    assert imports <= {"json", "os", "re", "stat", "dataclasses", "pathlib", "...errors"}
+# ------------------------------------------------------------------- rows
+def row(student, assignment, exercise, points, max_points=1.0, reason="", student_id=None,
+        title="Range"):
+    return {"student": student, "student_id": student if student_id is None else student_id,
+            "assignment": assignment, "exercise": exercise, "title": title,
+            "points": points, "max_points": max_points, "reason": reason}
+
+
+ROWS = [
+    row("alice", "01_vacuum", "01.1", 1.0),
+    row("alice", "01_vacuum", "01.2", 0.5, 2.0, "✗ the range is 10 m too short"),
+    row("alice", "02_drag", "02.1", 3.0, 3.0),
+    row("bob", "01_vacuum", "01.1", 0.0, reason="NameError: name 'g' is not defined"),
+    row("bob", "01_vacuum", "01.2", 2.0, 2.0),
+]
+
+
+def read_csv(path):
+    with open(path, newline="", encoding="utf-8") as f:
+        return list(csv.reader(f))
+
+
+def test_write_long_is_one_row_per_student_and_exercise(tmp_path):
+    write_long(ROWS + [row("Jörg", "02_drag", "02.1", 1 / 3, 3.0, "-1 too small")],
+               tmp_path / "long.csv")
+    lines = read_csv(tmp_path / "long.csv")
+    assert tuple(lines[0]) == LONG_FIELDS
+    assert lines[1] == ["alice", "alice", "01_vacuum", "01.1", "Range", "1", "1", ""]
+    assert lines[2][5:] == ["0.5", "2", "✗ the range is 10 m too short"]
+    assert lines[-1] == ["Jörg", "Jörg", "02_drag", "02.1", "Range", "0.333333", "3",
+                         "'-1 too small"]
+    assert len(lines) == 7
+
+
+def test_gradebook_one_row_per_student_with_totals(tmp_path):
+    write_gradebook(ROWS, tmp_path / "book.csv")
+    header, *body = read_csv(tmp_path / "book.csv")
+    assert header == ["Student", "ID", "01.1 (1 pt)", "01.2 (2 pts)", "01_vacuum total (3 pts)",
+                      "02.1 (3 pts)", "02_drag total (3 pts)", "Total (6 pts)"]
+    assert body == [["alice", "alice", "1", "0.5", "1.5", "3", "3", "4.5"],
+                    # bob handed in no 02_drag: empty cells, not 0; his total counts 01 only
+                    ["bob", "bob", "0", "2", "2", "", "", "2"]]
+
+
+def test_gradebook_keys_students_by_id_and_name(tmp_path):
+    rows = [row("Sam Lee_111", "01_vacuum", "01.1", 1.0, student_id="111"),
+            row("Sam Lee_222", "01_vacuum", "01.1", 0.0, student_id="222"),
+            row("Sam Lee_111", "02_drag", "02.1", 1.0, student_id="111")]
+    write_gradebook(rows, tmp_path / "book.csv")
+    _, *body = read_csv(tmp_path / "book.csv")
+    assert body == [["Sam Lee_111", "111", "1", "1", "1", "1", "2"],
+                    ["Sam Lee_222", "222", "0", "0", "", "", "0"]]
+
+
+def test_gradebook_sorts_exercises_naturally_and_separates_clashing_names(tmp_path):
+    rows = [row("a", "02_drag", "1", 1.0), row("a", "01_vacuum", "01.10", 1.0),
+            row("a", "01_vacuum", "01.2", 1.0), row("a", "01_vacuum", "1", 1.0)]
+    write_gradebook(rows, tmp_path / "book.csv")
+    header = read_csv(tmp_path / "book.csv")[0]
+    assert header[2:] == ["01_vacuum 1 (1 pt)", "01.2 (1 pt)", "01.10 (1 pt)",
+                          "01_vacuum total (3 pts)", "02_drag 1 (1 pt)",
+                          "02_drag total (1 pt)", "Total (4 pts)"]
+
+
+@pytest.mark.parametrize("name", ['=HYPERLINK("http://evil.example/?x="&A1,"click")',
+                                  "+1+2", "-2+3", "@SUM(A1)", "\tx", "\rx"])
+def test_gradebook_guards_names_against_formulas(tmp_path, name):
+    write_gradebook([row(name, "01_vacuum", "01.1", -1.0)], tmp_path / "book.csv")
+    body = read_csv(tmp_path / "book.csv")[1]
+    assert body[0] == "'" + name and body[1] == "'" + name
+    assert body[2:] == ["-1", "-1", "-1"]                 # numbers stay numbers
+    write_long([row(name, "01_vacuum", "01.1", 1.0, reason=name)], tmp_path / "long.csv")
+    line = read_csv(tmp_path / "long.csv")[1]
+    assert line[0] == line[-1] == "'" + name
+
+
+# ------------------------------------------------------------------- HTML feedback
+class Page(HTMLParser):
+    """Tags, attributes and text of a page, to check its structure."""
+
+    def __init__(self):
+        super().__init__(convert_charrefs=True)
+        self.tags, self.text, self.attrs = [], [], []
+
+    def handle_starttag(self, tag, attrs):
+        self.tags.append(tag)
+        self.attrs += attrs
+
+    def handle_data(self, data):
+        self.text.append(data)
+
+
+def parse(path):
+    page = Page()
+    page.feed(path.read_text(encoding="utf-8"))
+    return page
+
+
+def test_feedback_one_page_per_student_and_assignment(tmp_path):
+    written = write_feedback(ROWS, tmp_path / "fb")
+    assert written == [tmp_path / "fb" / "alice" / "01_vacuum.html",
+                       tmp_path / "fb" / "alice" / "02_drag.html",
+                       tmp_path / "fb" / "bob" / "01_vacuum.html"]
+    text = written[0].read_text(encoding="utf-8")
+    assert '<html lang="en">' in text and "<title>01_vacuum: feedback for alice</title>" in text
+    page = parse(written[0])
+    assert "caption" in page.tags and ("scope", "col") in page.attrs
+    assert ("scope", "row") in page.attrs
+    words = " ".join(page.text)
+    assert "correct" in words and "✗ the range is 10 m too short" in words
+    assert "Total: 1.5 of 3 points." in words
+    assert "bob" not in text and "NameError" not in text   # no other student's data
+    assert "NameError: name 'g' is not defined" in " ".join(parse(written[2]).text)
+
+
+def test_feedback_escapes_everything_and_has_no_scripts(tmp_path):
+    evil = '<script>alert("x")</script>'
+    rows = [row(f"{evil}&amp;", "01_vacuum", "01.1", 0.0, reason=f"{evil}<img src=x>",
+                title="<b>t</b>")]
+    path, = write_feedback(rows, tmp_path / "fb")
+    text = path.read_text(encoding="utf-8")
+    page = parse(path)
+    assert "script" not in page.tags and "img" not in page.tags and "b" not in page.tags
+    assert "<script" not in text and "&lt;script&gt;" in text and "&amp;amp;" in text
+    assert f"{evil}<img src=x>" in page.text                # shown as text, intact
+    assert set(page.tags) <= {"html", "head", "meta", "title", "style", "body", "main", "h1",
+                              "p", "table", "caption", "thead", "tbody", "tfoot", "tr", "th",
+                              "td"}
+    assert not {name for name, _ in page.attrs} & {"src", "href", "style", "onload"}
+    assert not re.search(r"https?:|//", text)               # no external resources
+    assert "default-src 'none'" in text                     # and the browser refuses them
+    assert path.parent.name == "_script_alert__x____script__amp_"
+    assert path.parent.parent == tmp_path / "fb"
+
+
+def test_feedback_folders_of_colliding_names_differ(tmp_path):
+    rows = [row("Anna Smith", "01_vacuum", "01.1", 1.0, student_id="111"),
+            row("Anna_Smith", "01_vacuum", "01.1", 0.0, student_id="222"),
+            row("anna smith", "01_vacuum", "01.1", 0.5, student_id="333"),
+            row("Bo", "01_vacuum", "01.1", 1.0)]
+    written = write_feedback(rows, tmp_path / "fb")
+    folders = [p.parent.name for p in written]
+    assert len({f.lower() for f in folders}) == 4           # distinct on any disk
+    assert sorted(folders) == ["Anna_Smith_111", "Anna_Smith_222", "Bo", "anna_smith_333"]
+    for p in written:
+        student = next(r for r in rows if p.parent.name.endswith(r["student_id"])
+                       or p.parent.name == r["student"])
+        assert f"Student: {student['student']}" in p.read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("..", "_."), (".", "_"), ("", "_"), (".hidden", "_hidden"), ("a/../b", "a_.._b"),
+    ("Jörg Müller", "J_rg_M_ller"), ("x" * 200, "x" * 80)])
+def test_safe_name(text, expected):
+    assert safe_name(text) == expected
+
+
+def test_the_modules_use_only_the_standard_library():
+    for module in (submissions, reports):
+        source = Path(module.__file__).read_text(encoding="utf-8")
+        imports = set(re.findall(r"^(?:from|import) (\S+)", source, re.M))
+        assert imports <= {"csv", "html", "json", "os", "re", "stat", "dataclasses",
+                           "pathlib", "...errors"}, imports
