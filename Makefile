@@ -15,7 +15,7 @@ OVERRIDES := $(VENV)/share/jupyter/lab/settings/overrides.json
 ALLOW_ROOT := $(if $(filter 0,$(shell id -u)),--allow-root,)
 NB ?= 06_runup
 
-.PHONY: help install lab present test test-baseline lint notebooks figures bench clean distclean exercises release grade
+.PHONY: help install lab present test test-baseline lint notebooks figures bench clean distclean exercises release grade handout
 
 help:
 	@echo "make lab        open the course (notebooks/) in JupyterLab"
@@ -30,6 +30,8 @@ help:
 	@echo "make exercises  re-execute the answer keys exercises/source/*.ipynb in place"
 	@echo "make release    write exercises/student/ from exercises/source/ (nbgrader)"
 	@echo "make grade SUBMISSIONS='DIR ...' [CSV=grades.csv]   autograde with nbgrader"
+	@echo "make handout    the student hand-out (no answer keys): build/handout/ and"
+	@echo "                build/projlib-handout.tar.gz (python -m projlib handout)"
 	@echo "make clean      remove caches and generated figures; distclean also removes .venv"
 
 $(BIN)/python:
@@ -108,6 +110,10 @@ CSV ?= grades.csv
 grade: $(STAMP)
 	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade SUBMISSIONS='submitted/*' [CSV=grades.csv]"; exit 2; }
 	$(BIN)/python -m projlib exercises grade $(SUBMISSIONS) --csv $(CSV)
+
+# What students get: the allow-list projlib/course/handout.py HANDOUT, checked for answers.
+handout: $(STAMP)
+	$(BIN)/python -m projlib handout --out build
 
 figures: $(STAMP)
 	$(BIN)/python -m projlib figures --out figures
