@@ -5,7 +5,7 @@ display.py (tables and answers in a notebook), plotting.py (the paper's Figures
 lesson_plots.py and lesson_tools.py (per-lesson figures and helpers),
 widgets.py (the explorer framework and the per-lesson explorers),
 sports_widgets.py (lesson 07's explorer), checks/ (the exercise checks, one
-module per lesson), instructor.py (the nbgrader driver) and sandbox.py (runs one
+module per lesson), instructor.py (the nbgrader driver), sandbox.py (runs one
 submission under bubblewrap, as nobody, without network) and handout.py (the
 student hand-out, ``make handout``).
 
