@@ -34,3 +34,9 @@ def test_course_settings_turn_off_the_news_and_open_markdown_rendered():
     assert notes == {"checkForUpdates": False, "fetchNews": "false"}
     viewers = settings["@jupyterlab/docmanager-extension:plugin"]["defaultViewers"]
     assert viewers["markdown"] == "Markdown Preview"
+
+
+def test_binder_post_build_leaves_the_answer_keys_out_of_the_students_tree():
+    post = (ROOT / "binder" / "postBuild").read_text()
+    assert "rm -rf exercises/source exercises/README.md" in post
+    assert post.index("pip install --no-deps .") < post.index("rm -rf exercises/source")
