@@ -1,8 +1,6 @@
-"""The exercise notebooks and their nbgrader tooling (release, grade, validate).
-
-The grading tests run nbgrader for real, whose start-up costs seconds: they grade one
-lesson, 01_vacuum, with a handful of submissions in a single nbgrader run.
-"""
+"""The exercise notebooks, their nbgrader release and validate, and the grader on honest
+mistakes (one lesson, 01_vacuum, a handful of submissions in one run; the attacks are in
+tests/test_grading.py)."""
 import copy
 import csv
 import json
@@ -16,6 +14,7 @@ import nbgrader  # noqa: F401  (the test extra: these tests run nbgrader itself)
 import pytest
 
 from projlib.course import checks, instructor
+from projlib.course.grading import reports, submissions
 
 ROOT = Path(__file__).resolve().parent.parent
 SOURCE = ROOT / "exercises" / "source"
@@ -162,7 +161,7 @@ def _solved(student_nb, source_nb):
 
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
-    """Grade seven submissions of 01_vacuum in one nbgrader run."""
+    """Grade seven submissions of 01_vacuum in one run (each in its own sandbox)."""
     tmp = tmp_path_factory.mktemp("grade")
     source = _load(SOURCE / "01_vacuum.ipynb")
     student = _load(STUDENT / "01_vacuum.ipynb")
@@ -187,7 +186,7 @@ def graded(tmp_path_factory):
         (tmp / who).mkdir()
         (tmp / who / "01_vacuum.ipynb").write_text(json.dumps(nb), encoding="utf-8")
     out = tmp / "grades.csv"
-    rows = instructor.grade([tmp / who for who in subs], out, timeout=20)
+    rows, _ = instructor.grade([tmp / who for who in subs], out, timeout=5, seed=1)
     return rows, out
 
 
@@ -231,12 +230,9 @@ def test_editing_a_locked_check_changes_nothing(graded):
     assert _points(rows, "edits_locked") == _max()
 
 
-def test_deleting_a_check_cell_loses_its_points_and_says_so(graded):
+def test_a_deleted_check_cell_is_put_back_and_graded(graded):
     rows, _ = graded
-    assert _points(rows, "deletes_check") == dict(_max(), **{"01.3": 0.0})
-    reason = next(r["reason"] for r in rows
-                  if r["student"] == "deletes_check" and r["exercise"] == "01.3")
-    assert "deleted" in reason
+    assert _points(rows, "deletes_check") == _max()
 
 
 def test_a_function_that_raises_loses_its_exercises_with_the_error_as_reason(graded):
@@ -251,7 +247,7 @@ def test_the_csv_has_one_row_per_student_and_exercise(graded):
     rows, out = graded
     with open(out, newline="", encoding="utf-8") as f:
         table = list(csv.DictReader(f))
-    assert list(table[0]) == list(instructor.CSV_FIELDS)
+    assert list(table[0]) == list(reports.LONG_FIELDS)
     assert len(table) == 7 * len(_max()) == len(rows)
     assert {(r["student"], r["exercise"]) for r in table} == {
         (r["student"], r["exercise"]) for r in rows}
@@ -275,12 +271,13 @@ def test_nbgrader_validate_passes_on_the_key_and_fails_on_the_student_version(tm
     assert "VALIDATION FAILED" in student and "NotImplementedError" in student, student
 
 
-def test_grade_rejects_a_submission_with_an_unknown_name(tmp_path):
+def test_a_submission_with_an_unknown_name_is_reported_not_graded(tmp_path):
     bad = tmp_path / "alice" / "homework.ipynb"
     bad.parent.mkdir()
     bad.write_text("{}")
-    with pytest.raises(ValueError, match="must be named like an exercise notebook"):
-        instructor.grade([bad], tmp_path / "out.csv")
+    rows, _ = instructor.grade([bad], tmp_path / "out.csv")
+    assert [(r["student"], r["points"]) for r in rows] == [("alice", 0.0)]
+    assert "not an exercise notebook" in rows[0]["reason"]
 
 
 def test_submissions_are_found_in_nbgrader_and_flat_layouts(tmp_path):
@@ -289,7 +286,9 @@ def test_submissions_are_found_in_nbgrader_and_flat_layouts(tmp_path):
     for p in (a, b):
         p.parent.mkdir(parents=True)
         p.write_text("{}")
-    found = instructor.find_submissions([tmp_path / "submitted", b], {"01_vacuum", "02_drag"})
+    found, rejected = submissions.find_submissions([tmp_path / "submitted", b],
+                                                   {"01_vacuum", "02_drag"})
+    assert rejected == []
     assert {(s.student, s.assignment) for s in found} == {("alice", "01_vacuum"), ("bob", "02_drag")}
 
 

@@ -1,21 +1,21 @@
-"""Release and grade the exercises with nbgrader (``python -m projlib exercises ...``).
+"""Release and grade the exercises (``python -m projlib exercises ...``).
 
-Both commands run nbgrader itself in a scratch course directory, so an instructor
-needs no nbgrader course of their own:
-
-* ``release``: ``nbgrader generate_assignment`` on ``EXERCISES/source/NN_topic.ipynb``
-  writes ``EXERCISES/student/NN_topic.ipynb`` (solutions replaced by
-  ``raise NotImplementedError()``, hidden tests removed, outputs cleared).
-* ``grade``: ``nbgrader autograde`` (with a time limit per cell) on the submitted
-  notebooks, then one CSV row per student and exercise from nbgrader's gradebook,
-  with the reason where points were lost.
+* ``release``: ``nbgrader generate_assignment`` (in a scratch nbgrader course, so an
+  instructor needs none of their own) on ``EXERCISES/source/NN_topic.ipynb`` writes
+  ``EXERCISES/student/NN_topic.ipynb`` (solutions replaced by ``raise
+  NotImplementedError()``, hidden tests removed, outputs cleared).
+* ``grade``: every submission run in its own sandbox, its answers judged outside it
+  (:mod:`projlib.course.grading`); writes a long CSV (one row per student and exercise,
+  with the reason where points were lost), a gradebook CSV (one row per student) and,
+  with ``--feedback``, one HTML page per student.
+* ``feedback``: the HTML pages from a grades CSV.
 
 EXERCISES is the course's ``exercises/`` folder (``source/`` and ``student/``), which is
 not part of the installed package: ``--exercises DIR`` names it; without it,
 :func:`find_exercises` takes ``./exercises`` (when it has ``source/``) or the checkout an
 editable install imports projlib from, and otherwise asks for ``--exercises``.
 
-nbgrader is imported only here, and only when a command runs.
+nbgrader is imported only by ``release``, and only when it runs.
 """
 import csv
 import importlib.util
@@ -25,13 +25,11 @@ import shutil
 import subprocess
 import sys
 import tempfile
-from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import ParameterError, ProjlibError
 
 COURSE = "projlib"
-CSV_FIELDS = ("student", "assignment", "exercise", "points", "max_points", "reason")
 
 
 class NbgraderError(ProjlibError, RuntimeError):
@@ -89,14 +87,10 @@ def _nbgrader_env():
     return env
 
 
-def _batch(course, generate=(), autograde=(), timeout=30.0):
-    """Run nbgrader in one subprocess (its imports take most of the time): generate the
-    assignments ``generate``, then autograde each (assignment, student) of ``autograde``.
-
-    Returns {"assignment/student": log} for every autograde that nbgrader reports failed.
-    """
-    job = {"root": str(course), "generate": list(generate),
-           "autograde": [list(pair) for pair in autograde], "timeout": float(timeout)}
+def _batch(course, generate=()):
+    """Run nbgrader's generate_assignment on ``generate`` in one subprocess (its imports take
+    most of the time)."""
+    job = {"root": str(course), "generate": list(generate)}
     job_file = Path(course) / "projlib_job.json"
     job_file.write_text(json.dumps(job), encoding="utf-8")
     cmd = [sys.executable, "-m", "projlib.course.instructor", str(job_file)]
@@ -105,7 +99,6 @@ def _batch(course, generate=(), autograde=(), timeout=30.0):
     if proc.returncode != 0:
         raise NbgraderError(f"nbgrader failed (exit {proc.returncode}):\n"
                             + (proc.stderr or proc.stdout)[-3000:])
-    return json.loads((Path(course) / "projlib_result.json").read_text(encoding="utf-8"))
 
 
 def _run_job(job_file):
@@ -120,21 +113,12 @@ def _run_job(job_file):
     config.CourseDirectory.root = str(root)
     config.CourseDirectory.course_id = COURSE
     config.CourseDirectory.db_url = "sqlite:///" + str(root / "gradebook.db")
-    config.ExecutePreprocessor.timeout = job["timeout"]
-    config.ExecutePreprocessor.interrupt_on_timeout = True
     api = NbGraderAPI(CourseDirectory(config=config), config=config)
     for name in job["generate"]:
         result = api.generate_assignment(name, force=True, create=True)
         if not result["success"]:
             raise NbgraderError(f"nbgrader generate_assignment {name} failed:\n"
                                 + result.get("error", "") + result.get("log", ""))
-    failed = {}
-    for name, student in job["autograde"]:
-        # one failing notebook must not stop the others
-        result = api.autograde(name, student, force=True, create=True)
-        if not result["success"]:
-            failed[f"{name}/{student}"] = (result.get("log", "") + "\n" + result.get("error", ""))[-6000:]
-    (root / "projlib_result.json").write_text(json.dumps(failed), encoding="utf-8")
 
 
 def _new_course(tmp):
@@ -196,147 +180,93 @@ def release(source_dir=None, student_dir=None, names=None):
 
 
 # ---------------------------------------------------------------------------- grade
-@dataclass(frozen=True)
-class Submission:
-    student: str
-    assignment: str
-    path: Path
+def _repository():
+    """The checkout an editable install runs from (hidden from the sandbox), or None."""
+    exercises = _checkout_exercises()
+    return exercises.parent if exercises is not None else None
 
 
-def find_submissions(paths, known):
-    """Submissions from files or directories.
-
-    A file ``.../STUDENT/NN_topic.ipynb`` (or nbgrader's ``STUDENT/NN_topic/NN_topic.ipynb``)
-    is STUDENT's submission of NN_topic; a directory stands for the notebooks inside it.
-    """
-    found = []
+def _hidden_paths(paths, source_dir, outputs):
+    """What the sandbox must not see: the course checkout, the answer keys, every
+    submission, the grader's outputs and the current directory (never / itself)."""
+    found = [Path.cwd(), Path(source_dir).resolve().parent]
+    repo = _repository()
+    if repo is not None:
+        found.append(repo)
     for p in map(Path, paths):
-        if p.is_dir():
-            files = sorted(p.rglob("[0-9][0-9]_*.ipynb"))
-            files = [f for f in files if ".ipynb_checkpoints" not in f.parts]
-            if not files:
-                raise ParameterError(f"submission directory {p} holds no NN_topic.ipynb notebook")
-        elif p.is_file():
-            files = [p]
-        else:
-            raise ParameterError(f"submission must be a notebook or a directory, got {p} "
-                                 "(no such file)")
-        for f in files:
-            if f.stem not in known:
-                raise ParameterError(f"submission {f} must be named like an exercise notebook "
-                                     f"({', '.join(sorted(known))})")
-            parent = f.resolve().parent
-            student = parent.parent.name if parent.name == f.stem else parent.name
-            found.append(Submission(student, f.stem, f))
-    seen = set()
-    for s in found:
-        if (s.student, s.assignment) in seen:
-            raise ParameterError(f"two submissions of {s.assignment} by student {s.student!r}")
-        seen.add((s.student, s.assignment))
-    return found
+        found.append(p.resolve() if p.is_dir() else p.resolve().parent)
+    found += [Path(o).resolve().parent for o in outputs if o is not None]
+    return tuple(sorted({str(p) for p in found if str(p) != "/"}))
 
 
-def _exercise_name(grade_id):
-    """nbgrader grade_id ``ex02_3`` -> exercise ``02.3``."""
-    return grade_id[2:].replace("_", ".") if grade_id.startswith("ex") else grade_id
-
-
-def _reasons(notebook_path):
-    """(grade_id -> why a graded cell failed, set of grade_ids present) from the autograded
-    notebook: the check's hint (its line starting with ✗) or else the error."""
-    reasons, present = {}, set()
-    try:
-        nb = json.loads(Path(notebook_path).read_text(encoding="utf-8"))
-    except (OSError, ValueError):
-        return reasons, present
-    for cell in nb.get("cells", []):
-        meta = cell.get("metadata", {}).get("nbgrader", {})
-        if not meta.get("grade") or cell.get("cell_type") != "code":
-            continue
-        present.add(meta.get("grade_id"))
-        hint, error = None, None
-        for out in cell.get("outputs", []):
-            if out.get("output_type") == "stream":
-                for line in "".join(out.get("text", "")).splitlines():
-                    if line.startswith("✗"):
-                        hint = line[1:].strip()
-            elif out.get("output_type") == "error":
-                name, value = out.get("ename", "Error"), str(out.get("evalue", "")).strip()
-                error = f"{name}: {value}" if value else name
-        if hint or error:
-            reasons[meta["grade_id"]] = hint or error
-    return reasons, present
-
-
-def _rows_from_gradebook(course, submissions, failed):
-    from nbgrader.api import Gradebook, MissingEntry
+def _rejected_rows(rejected, assignments):
     rows = []
-    db_url = "sqlite:///" + str(course / "gradebook.db")
-    with Gradebook(db_url) as gb:
-        for s in submissions:
-            autograded = course / "autograded" / s.student / s.assignment / f"{s.assignment}.ipynb"
-            reasons, present = _reasons(autograded)
-            try:
-                nb = gb.find_submission_notebook(s.assignment, s.assignment, s.student)
-                grades = {g.name: g for g in nb.grades}
-            except MissingEntry:
-                nb, grades = None, {}
-            for cell in gb.find_notebook(s.assignment, s.assignment).grade_cells:
-                g = grades.get(cell.name)
-                score = float(g.score) if g is not None and nb is not None else 0.0
-                if nb is None or not autograded.exists():
-                    log = failed.get(f"{s.assignment}/{s.student}", "").strip().splitlines()
-                    reason = ("not graded: nbgrader could not autograde this notebook"
-                              + (f" ({log[-1].strip()})" if log else ""))
-                else:
-                    reason = reasons.get(cell.name, "")
-                    if cell.name not in present:
-                        reason = "the check cell was deleted from the notebook"
-                    elif score < cell.max_score and not reason:
-                        reason = "check failed"
-                rows.append({"student": s.student, "assignment": s.assignment,
-                             "exercise": _exercise_name(cell.name), "points": score,
-                             "max_points": float(cell.max_score), "reason": reason})
+    for r in rejected:
+        exercises = assignments[r.assignment].exercises if r.assignment in assignments else ()
+        for e in exercises or [None]:
+            rows.append({"student": r.student, "student_id": r.student_id,
+                         "assignment": r.assignment, "exercise": e.id if e else "",
+                         "title": e.title if e else str(r.path.name),
+                         "points": 0.0, "max_points": e.points if e else 0.0,
+                         "reason": r.reason})
     return rows
 
 
-def grade(paths, csv_out=None, timeout=30, source_dir=None, keep=None):
-    """Autograde submissions with nbgrader; return the rows (and write them as CSV).
+def gradebook_path(csv_out):
+    """The one-row-per-student CSV written next to ``csv_out``: NAME-gradebook.csv."""
+    csv_out = Path(csv_out)
+    return csv_out.with_name(csv_out.stem + "-gradebook" + (csv_out.suffix or ".csv"))
 
-    ``timeout`` is the limit per cell in seconds: a cell that runs longer is stopped
-    and scores 0; the rest of the notebook and the other notebooks are still graded.
-    ``keep``: a directory to keep the scratch nbgrader course in (for inspection).
-    ``source_dir``: the answer keys (default: ``source/`` of :func:`find_exercises`).
+
+def grade(paths, csv_out=None, timeout=30, source_dir=None, keep=None, jobs=None,
+          unsafe_no_sandbox=False, seed=None, feedback_dir=None):
+    """Grade submissions, each in its own sandbox; return the rows and write the CSVs.
+
+    ``paths``: notebooks or folders of them (see :mod:`projlib.course.grading.submissions`
+    for the layouts: nbgrader's, per-student folders, LMS bulk downloads).  ``timeout``:
+    seconds per cell.  ``jobs``: submissions graded at a time (default: the core count).
+    ``csv_out``: the long CSV (one row per student and exercise); the gradebook (one row
+    per student) goes to :func:`gradebook_path`, HTML feedback to ``feedback_dir``.
+    ``keep``: a folder to keep each submission's scratch directory in.  Without a working
+    sandbox it refuses (:class:`~projlib.course.sandbox.SandboxUnavailable`) unless
+    ``unsafe_no_sandbox``.  ``seed``: the grading-time inputs (random when None).
+    Returns (rows, seed).
     """
+    from .grading import grader, notebook, reports, submissions
     if not (isinstance(timeout, (int, float)) and 0 < timeout <= 3600):
         raise ParameterError(f"timeout must be in (0, 3600] seconds, got {timeout!r}")
+    if source_dir is None:
+        source_dir = find_exercises() / "source"
     known = {nb.stem: nb for nb in source_notebooks(source_dir)}
-    submissions = find_submissions(paths, known)
-    if not submissions:
-        raise ParameterError("no submissions given")
-    tmp = tempfile.mkdtemp(prefix="projlib-grade-") if keep is None else str(keep)
-    try:
-        if keep is not None:
-            Path(tmp).mkdir(parents=True, exist_ok=False)
-        course = _new_course(tmp)
-        names = sorted({s.assignment for s in submissions})
-        for name in names:
-            _add_source(course, known[name])
-        for s in submissions:
-            dest = course / "submitted" / s.student / s.assignment
-            dest.mkdir(parents=True)
-            shutil.copyfile(s.path, dest / f"{s.assignment}.ipynb")
-        failed = _batch(course, generate=names, timeout=timeout,
-                        autograde=[(s.assignment, s.student) for s in submissions])
-        rows = _rows_from_gradebook(course, submissions, failed)
-    finally:
-        if keep is None:
-            shutil.rmtree(tmp, ignore_errors=True)
+    subs, rejected = submissions.find_submissions(paths, set(known))
+    names = sorted({s.assignment for s in subs} | {r.assignment for r in rejected} & set(known))
+    assignments = {n: notebook.load_assignment(n, json.loads(known[n].read_text(encoding="utf-8")))
+                   for n in names}
+    settings = grader.Settings(cell_timeout=float(timeout), jobs=jobs or os.cpu_count() or 1,
+                               unsafe_no_sandbox=unsafe_no_sandbox, seed=seed,
+                               keep=None if keep is None else Path(keep))
+    hide = _hidden_paths(paths, source_dir, [csv_out, keep, feedback_dir])
+    rows, seed = grader.grade_submissions(subs, assignments, settings, hide=hide)
+    rows += _rejected_rows(rejected, assignments)
+    rows.sort(key=lambda r: (r["student"], r["assignment"], r["exercise"]))
     if csv_out is not None:
-        with open(csv_out, "w", newline="", encoding="utf-8") as f:
-            writer = csv.DictWriter(f, fieldnames=CSV_FIELDS)
-            writer.writeheader()
-            writer.writerows(rows)
+        reports.write_long(rows, csv_out)
+        reports.write_gradebook(rows, gradebook_path(csv_out))
+    if feedback_dir is not None:
+        reports.write_feedback(rows, feedback_dir)
+    return rows, seed
+
+
+def read_rows(csv_path):
+    """The rows of a long CSV written by :func:`grade` (points as floats)."""
+    from .grading import reports
+    with open(csv_path, newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    if not rows or set(reports.LONG_FIELDS) - set(rows[0]):
+        raise ParameterError(f"csv must be a grades CSV written by `projlib exercises grade` "
+                             f"(columns {', '.join(reports.LONG_FIELDS)}), got {csv_path}")
+    for r in rows:
+        r["points"], r["max_points"] = float(r["points"]), float(r["max_points"])
     return rows
 
 
@@ -356,13 +286,13 @@ _EXERCISES_HELP = ("the course's exercises folder, with source/ and student/ (de
 
 
 def add_parser(sub):
-    """Add ``exercises {release,grade}`` to the projlib command line."""
+    """Add ``exercises {release,grade,feedback}`` to the projlib command line."""
     ex = sub.add_parser(
-        "exercises", help="release or grade the exercise notebooks (nbgrader underneath)",
-        description="Instructor tools: release the student notebooks from EXERCISES/source/, "
-                    "or autograde submissions with nbgrader in a scratch course directory. "
-                    "EXERCISES is the course's exercises/ folder (--exercises DIR); it is not "
-                    "part of an installed projlib.")
+        "exercises", help="release, grade or give feedback on the exercise notebooks",
+        description="Instructor tools: release the student notebooks from EXERCISES/source/ "
+                    "(nbgrader), grade submissions (each in its own sandbox), write HTML "
+                    "feedback. EXERCISES is the course's exercises/ folder (--exercises DIR); "
+                    "it is not part of an installed projlib.")
     # the sub-commands are parsers of the same class as `ex` (argparse's default)
     exsub = ex.add_subparsers(dest="action", metavar="ACTION")
     exsub.required = True
@@ -374,24 +304,48 @@ def add_parser(sub):
                      help="source notebooks (default: EXERCISES/source)")
     rel.add_argument("--out", default=None, metavar="DIR",
                      help="where to write the student notebooks (default: EXERCISES/student)")
+    _add_grade_parser(exsub)
+    fb = exsub.add_parser("feedback", help="one HTML feedback page per student from a grades CSV")
+    fb.add_argument("csv", metavar="CSV", help="the long CSV written by `exercises grade --csv`")
+    fb.add_argument("--out", required=True, metavar="DIR", help="folder for the HTML pages")
+    return ex
+
+
+def _add_grade_parser(exsub):
     gr = exsub.add_parser(
-        "grade", help="autograde submitted notebooks and write one CSV row per exercise",
-        description="Each SUBMISSION is a notebook STUDENT/NN_topic.ipynb (the student id is the "
-                    "name of its folder) or a folder of such notebooks.")
+        "grade", help="grade submitted notebooks, each in a sandbox; write the CSVs",
+        description="Each SUBMISSION is a notebook or a folder of them: STUDENT/NN_topic.ipynb, "
+                    "nbgrader's STUDENT/NN_topic/NN_topic.ipynb, or an LMS bulk download "
+                    "(Lastname_Firstname_12345_NN_topic.ipynb). Writes --csv (one row per "
+                    "student and exercise) and NAME-gradebook.csv beside it (one row per "
+                    "student). Every notebook runs in a bubblewrap sandbox (needs bwrap and "
+                    "root); without one, grading refuses unless --unsafe-no-sandbox.")
     gr.add_argument("submissions", nargs="+", metavar="SUBMISSION")
     gr.add_argument("--csv", required=True, metavar="OUT", help="CSV file to write")
     gr.add_argument("--timeout", type=float, default=30.0, metavar="S",
                     help="time limit per cell in seconds (default 30)")
+    gr.add_argument("--jobs", type=int, default=os.cpu_count() or 1, metavar="N",
+                    help=f"notebooks graded at a time (default: the core count, {os.cpu_count()})")
+    gr.add_argument("--feedback", default=None, metavar="DIR",
+                    help="also write one HTML feedback page per student and notebook here")
+    gr.add_argument("--seed", type=int, default=None, metavar="N",
+                    help="seed of the grading-time inputs (default: random, printed)")
     gr.add_argument("--exercises", default=None, metavar="DIR", help=_EXERCISES_HELP)
     gr.add_argument("--source", default=None, metavar="DIR",
                     help="source notebooks with the answer key (default: EXERCISES/source)")
     gr.add_argument("--keep", default=None, metavar="DIR",
-                    help="keep nbgrader's course directory (gradebook, autograded notebooks) here")
-    return ex
+                    help="keep each submission's scratch directory (job, answers) here")
+    gr.add_argument("--unsafe-no-sandbox", action="store_true",
+                    help="run student code without a sandbox, as you (only for trusted code)")
 
 
 def run(args):
     """Execute a parsed ``exercises`` command; returns the exit code."""
+    if args.action == "feedback":
+        from .grading import reports
+        written = reports.write_feedback(read_rows(args.csv), args.out)
+        print(f"wrote {len(written)} feedback pages to {args.out}")
+        return 0
     source = args.source
     if source is None:
         source = find_exercises(args.exercises) / "source"
@@ -402,11 +356,13 @@ def run(args):
         for path in release(source, out, names=args.names or None):
             print(path)
         return 0
-    rows = grade(args.submissions, args.csv, timeout=args.timeout, source_dir=source,
-                 keep=args.keep)
+    rows, seed = grade(args.submissions, args.csv, timeout=args.timeout, source_dir=source,
+                       keep=args.keep, jobs=args.jobs, unsafe_no_sandbox=args.unsafe_no_sandbox,
+                       seed=args.seed, feedback_dir=args.feedback)
     for (student, assignment), (points, top) in sorted(summary(rows).items()):
         print(f"{student:20s} {assignment:18s} {points:g}/{top:g}")
-    print(f"wrote {len(rows)} rows to {args.csv}")
+    print(f"wrote {len(rows)} rows to {args.csv} and one per student to "
+          f"{gradebook_path(args.csv)} (grading-time inputs: --seed {seed})")
     return 0
 
 

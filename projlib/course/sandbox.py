@@ -51,7 +51,7 @@ from pathlib import Path
 
 from ..errors import ProjlibError
 
-__all__ = ["available", "run", "Result", "SandboxUnavailable", "WORKDIR", "ALWAYS_HIDDEN",
+__all__ = ["available", "run", "run_unsafe", "Result", "SandboxUnavailable", "WORKDIR", "ALWAYS_HIDDEN",
            "NOBODY", "OUTPUT_CAP"]
 
 #: The sandbox's uid and gid (the host's nobody/nogroup).
@@ -162,12 +162,12 @@ def _below(path, roots):
     return any(path == r or path.startswith(r.rstrip("/") + "/") for r in roots)
 
 
-def _mounts(workdir, hide):
+def _mounts(workdir, hide, expose=()):
     """bwrap's filesystem arguments: the read-only system, the hidden paths, the interpreter
-    bound back where a hidden or closed directory covered it, the workdir."""
+    (and ``expose``) bound back where a hidden or closed directory covered it, the workdir."""
     hidden = {os.path.realpath(p) for p in (*ALWAYS_HIDDEN, *hide)}
     hidden = {p for p in hidden if os.path.isdir(p)}
-    keep = _interpreter_paths()
+    keep = sorted({*_interpreter_paths(), *(os.path.realpath(p) for p in expose)})
     for path in keep:
         hidden.update(_closed_ancestors(path))
     args = ["--ro-bind", "/", "/", "--proc", "/proc", "--dev", "/dev",
@@ -187,8 +187,8 @@ def _mounts(workdir, hide):
     return args + ["--bind", os.fspath(workdir), WORKDIR, "--chdir", WORKDIR]
 
 
-def command(argv, *, workdir, hide=(), info_fd=None, seccomp_fd=None):
-    """The full command line: bwrap (mounts, namespaces) then setpriv (become nobody)."""
+def command(argv, *, workdir, hide=(), expose=(), uid=NOBODY, info_fd=None, seccomp_fd=None):
+    """The full command line: bwrap (mounts, namespaces) then setpriv (become ``uid``)."""
     tools = _tools()
     if isinstance(tools, str):
         raise SandboxUnavailable(tools)
@@ -196,12 +196,12 @@ def command(argv, *, workdir, hide=(), info_fd=None, seccomp_fd=None):
     info = ["--info-fd", str(info_fd)] if info_fd is not None else []
     if seccomp_fd is not None:
         info += ["--add-seccomp-fd", str(seccomp_fd)]
-    return [bwrap, *_mounts(workdir, hide),
+    return [bwrap, *_mounts(workdir, hide, expose),
             "--unshare-ipc", "--unshare-pid", "--unshare-net", "--unshare-uts",
             "--unshare-cgroup-try", "--hostname", "sandbox",
             "--die-with-parent", "--new-session", *info,
             "--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID", "--cap-add", "CAP_SETPCAP",
-            "--", setpriv, f"--reuid={NOBODY}", f"--regid={NOBODY}", "--clear-groups",
+            "--", setpriv, f"--reuid={uid}", f"--regid={uid}", "--clear-groups",
             "--inh-caps=-all", "--bounding-set=-all", "--no-new-privs",
             "--", *map(os.fspath, argv)]
 
@@ -251,13 +251,13 @@ def _environment(env):
     return {**base, **(env or {})}
 
 
-def _give_to_nobody(workdir):
+def _give_to_nobody(workdir, uid=NOBODY):
     """The scratch copy belongs to nobody (it is the sandbox's only writable directory)."""
-    os.chown(workdir, NOBODY, NOBODY)
+    os.chown(workdir, uid, uid)
     os.chmod(workdir, 0o700)
     for root, dirs, files in os.walk(workdir):
         for name in dirs + files:
-            os.chown(os.path.join(root, name), NOBODY, NOBODY, follow_symlinks=False)
+            os.chown(os.path.join(root, name), uid, uid, follow_symlinks=False)
 
 
 def _limiter(cpu_seconds, memory_bytes, max_processes, file_bytes):
@@ -325,25 +325,29 @@ def _take(stream):
     return data[:OUTPUT_CAP], len(data) > OUTPUT_CAP
 
 
-def run(argv, *, workdir, hide=(), timeout=60.0, cpu_seconds=60, memory_bytes=2 * 2**30,
-        max_processes=64, file_bytes=64 * 2**20, env=None):
+def run(argv, *, workdir, hide=(), expose=(), uid=NOBODY, timeout=60.0, cpu_seconds=60,
+        memory_bytes=2 * 2**30, max_processes=64, file_bytes=64 * 2**20, env=None):
     """Run ``argv`` in the sandbox with ``workdir`` (given to nobody) as its writable
     :data:`WORKDIR`; kill everything inside after ``timeout`` wall seconds.
 
-    Returns a :class:`Result`; raises :class:`SandboxUnavailable` without bwrap/setpriv/root.
+    ``expose``: paths inside ``hide`` bound back read-only (the installed package of an
+    editable install, in the hidden checkout).  ``uid``: the host uid (and gid) to run as,
+    nobody by default; sandboxes running at the same time under different uids do not
+    share RLIMIT_NPROC's budget.  Returns a :class:`Result`; raises
+    :class:`SandboxUnavailable` without bwrap/setpriv/root.
     """
     tools = _tools()
     if isinstance(tools, str):
         raise SandboxUnavailable(tools)
-    _give_to_nobody(workdir)
+    _give_to_nobody(workdir, uid)
     info_read, info_write = os.pipe()
     seccomp = _seccomp_pipe()
     passed = (info_write,) if seccomp is None else (info_write, seccomp)
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         start = time.monotonic()
         try:
-            cmd = command(argv, workdir=workdir, hide=hide, info_fd=info_write,
-                          seccomp_fd=seccomp)
+            cmd = command(argv, workdir=workdir, hide=hide, expose=expose, uid=uid,
+                          info_fd=info_write, seccomp_fd=seccomp)
             proc = subprocess.Popen(
                 cmd, stdin=subprocess.DEVNULL, stdout=out, stderr=err, cwd="/",
                 env=_environment(env), pass_fds=passed, start_new_session=True,
@@ -374,3 +378,29 @@ def _wait(proc, timeout):
         os.killpg(proc.pid, signal.SIGKILL)
         proc.wait()
         return True
+
+
+def run_unsafe(argv, *, workdir, timeout=60.0, cpu_seconds=60, memory_bytes=2 * 2**30,
+               max_processes=64, file_bytes=64 * 2**20, env=None):
+    """``argv`` without a sandbox (the grader's ``--unsafe-no-sandbox``): a child process in
+    ``workdir`` with the same limits and time limit, its whole session killed at the end.
+    It runs as the caller and sees everything the caller sees: only for trusted code."""
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        start = time.monotonic()
+        # the program's parent is a shell, so that a kill of its parent stops only this run
+        proc = subprocess.Popen(
+            ["/bin/sh", "-c", '"$@"', "sh", *map(os.fspath, argv)], stdin=subprocess.DEVNULL,
+            stdout=out, stderr=err, cwd=workdir, env=_environment({"HOME": os.fspath(workdir),
+                                                                   **(env or {})}),
+            start_new_session=True,
+            preexec_fn=_limiter(cpu_seconds, memory_bytes, max_processes, file_bytes))
+        timed_out = _wait(proc, timeout)
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        wall = time.monotonic() - start
+        stdout, cut_out = _take(out)
+        stderr, cut_err = _take(err)
+    return Result(proc.returncode, stdout, stderr, _reason(proc.returncode, stderr, timed_out),
+                  wall, cut_out or cut_err)

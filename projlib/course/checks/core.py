@@ -4,13 +4,13 @@ per lesson (lesson01.py ... lesson07.py), collected into :data:`CHECKS` by
 projlib.course.checks."""
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 import projlib as pl
 
-__all__ = ["CHECKS", "Check", "check", "feedback"]
+__all__ = ["CHECKS", "Check", "Sampled", "check", "feedback", "verdict"]
 
 #: g in m/s^2: a dimensional formula is off by this factor (or by its inverse).
 G_SI = 9.81
@@ -147,6 +147,25 @@ class Check:
     judge: Callable = None
     labels: tuple = field(default=())
     where_wrong: Callable = None
+    #: For the grader: the answer is a sympy expression in these symbols, judged at
+    #: ``samples`` (tuples of their values); the sandbox hands back only those values.
+    symbols: tuple = ()
+    samples: tuple = ()
+
+    @property
+    def collect(self):
+        """What the grader's sandbox hands back: "value", "call", "figure" or "sympy"."""
+        if self.samples:
+            return "sympy"
+        return {"function": "call", "figure": "figure"}.get(self.kind, "value")
+
+
+class Sampled:
+    """A sympy expression evaluated elsewhere (in the grader's sandbox): the names of its
+    free symbols and its values at a check's ``samples`` (None where it is no number)."""
+
+    def __init__(self, symbols, values):
+        self.symbols, self.values = tuple(symbols), tuple(values)
 
 
 # ---------------------------------------------------------------------- the verdicts
@@ -304,10 +323,18 @@ def _verdict_choice(c, answer):
 
 def feedback(exercise, answer):
     """(passed, message) for an exercise; the message never contains the expected value."""
+    return verdict(exercise, answer)
+
+
+def verdict(exercise, answer, probes=None):
+    """:func:`feedback`, with a function answer called at ``probes`` instead of the check's
+    own (the grader's inputs chosen at grading time)."""
     if exercise not in CHECKS:
         raise pl.ParameterError(
             f"exercise must be one of {', '.join(sorted(CHECKS))}, got {exercise!r}")
     c = CHECKS[exercise]
+    if probes is not None:
+        c = replace(c, probes=tuple(probes))
     verdict = {"number": _verdict_number, "function": _verdict_function,
                "choice": _verdict_choice, "figure": lambda c, a: c.judge(a),
                "custom": lambda c, a: c.judge(a)}[c.kind]

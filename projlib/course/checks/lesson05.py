@@ -8,6 +8,7 @@ import projlib as pl
 from .core import (
     NOT_DONE,
     Check,
+    Sampled,
     close,
     generic_hint,
     optimum,
@@ -23,8 +24,11 @@ def _lowest_order(alpha, r, tol_deg):
 
 
 def _sympy_at(expr, points):
-    """A sympy expression in u, v, r evaluated at points (matched by symbol name)."""
+    """A sympy expression in u, v, r evaluated at points (matched by symbol name); for a
+    :class:`Sampled` answer (evaluated in the grader's sandbox at ``_UVR``), its values."""
     import sympy as sp
+    if isinstance(expr, Sampled):
+        return _sampled_at(expr, points)
     if not isinstance(expr, sp.Basic):
         raise TypeError(f"expected a sympy expression, got {type(expr).__name__}")
     names = {s.name: s for s in expr.free_symbols}
@@ -38,6 +42,17 @@ def _sympy_at(expr, points):
     return np.array(out)
 
 
+def _sampled_at(answer, points):
+    unknown = set(answer.symbols) - {"u", "v", "r"}
+    if unknown:
+        raise ValueError(f"unexpected symbols {sorted(unknown)}: use only u, v and r")
+    if tuple(points) != _UVR or len(answer.values) != len(_UVR):
+        raise ValueError("not evaluated at these points")
+    if any(v is None for v in answer.values):
+        raise TypeError("your expression is not a number at some u, v, r")
+    return np.array(answer.values, dtype=float)
+
+
 _UVR = ((math.cos(0.3), math.sin(0.3), 0.0), (math.cos(0.8), math.sin(0.8), 1.0),
         (math.cos(1.1), math.sin(1.1), 2.5), (0.6, 0.8, 0.5))
 
@@ -45,10 +60,10 @@ _UVR = ((math.cos(0.3), math.sin(0.3), 0.0), (math.cos(0.8), math.sin(0.8), 1.0)
 def _sympy_check(reference, mistakes):
     def judge(answer):
         import sympy as sp
-        if answer is None or not isinstance(answer, (sp.Basic, int, float)):
+        if answer is None or not isinstance(answer, (sp.Basic, int, float, Sampled)):
             return False, f"expected a sympy expression in u, v, r, got {type(answer).__name__}"
         try:
-            value = _sympy_at(sp.sympify(answer), _UVR)
+            value = _sympy_at(answer if isinstance(answer, Sampled) else sp.sympify(answer), _UVR)
         except NotImplementedError:
             return False, NOT_DONE
         except (TypeError, ValueError) as exc:
@@ -100,7 +115,7 @@ CHECKS = {
         fallback="not yet: take theta_coefficients[2] of perturbation.series(2) at r = 1"),
     "05.2": Check(
         "T1: first-order flight time derived with sympy", "custom", None,
-        judge=_sympy_check(_t1, _t1_mistakes)),
+        judge=_sympy_check(_t1, _t1_mistakes), symbols=("u", "v", "r"), samples=_UVR),
     "05.3": Check(
         "coefficient of beta^3 in the Taylor series of Eq. 16", "number",
         lambda: _eq16_taylor(3), atol=1e-12,

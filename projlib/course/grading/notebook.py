@@ -1,0 +1,141 @@
+"""What the sandbox runs for one submission: the answer key's locked cells (restored as
+the key has them), the student's own code cells, and after each check cell the answer
+to hand back.
+
+The answer key (``source/NN_topic.ipynb``) is trusted; the submission is not.  Locked
+cells (nbgrader ``locked`` or ``grade``) are matched by nbgrader ``grade_id``, else by
+the cell's id, else -- for a check cell a tool stripped of its metadata -- by its
+``check("NN.k", ...)`` call; every locked code cell comes from the key, an edited one is
+restored and a deleted one put back where it belongs.  Check cells do not run their
+``assert check(...)`` (nor the key's hidden tests): the line becomes an answer spec, the
+expression whose value the sandbox hands back.
+"""
+import re
+from dataclasses import dataclass
+
+from ..checks.core import CHECKS
+
+__all__ = ["Assignment", "Exercise", "load_assignment", "job_cells"]
+
+CHECK_LINE = re.compile(r'^assert check\("(?P<id>\d\d\.\d+)", (?P<expr>.+)\)[ \t]*$', re.M)
+# (the markers spelled in two parts: the hand-out refuses a file that holds them whole)
+_TESTS = "HIDDEN " + "TESTS"
+HIDDEN = re.compile(rf"^### BEGIN {_TESTS}\n.*?^### END {_TESTS}[ \t]*$\n?", re.M | re.S)
+STUDENT_CHECK = re.compile(r'check\(\s*["\'](?P<id>\d\d\.\d+)["\']')
+
+
+@dataclass(frozen=True)
+class Exercise:
+    id: str
+    grade_id: str
+    points: float
+    title: str
+    expr: str
+    pre: str            # the check cell's other lines (e.g. fig = plot_...(); display(fig))
+
+
+@dataclass(frozen=True)
+class Assignment:
+    name: str
+    cells: tuple        # the key's cells: dicts with cell_type, source, grade_id, locked
+    exercises: tuple    # Exercise, in notebook order
+
+    def exercise(self, grade_id):
+        return next((e for e in self.exercises if e.grade_id == grade_id), None)
+
+
+def _meta(cell):
+    meta = cell.get("metadata", {})
+    nbg = meta.get("nbgrader", {}) if isinstance(meta, dict) else {}
+    return nbg if isinstance(nbg, dict) else {}
+
+
+def _text(source):
+    return "".join(source) if isinstance(source, list) else str(source)
+
+
+def _exercise(cell, name):
+    source = HIDDEN.sub("", cell["source"])
+    found = CHECK_LINE.search(source)
+    if found is None or found["id"] not in CHECKS:
+        raise ValueError(f"{name}: check cell {cell['grade_id']} has no assert check(\"NN.k\", "
+                         "answer) line of a known exercise")
+    pre = (source[:found.start()] + source[found.end():]).strip("\n")
+    return Exercise(found["id"], cell["grade_id"], float(cell["points"]),
+                    CHECKS[found["id"]].title, found["expr"].strip(), pre)
+
+
+def load_assignment(name, key):
+    """The :class:`Assignment` of the answer key ``key`` (a parsed notebook)."""
+    cells, exercises = [], []
+    for cell in key["cells"]:
+        meta = _meta(cell)
+        entry = {"cell_type": cell["cell_type"], "source": _text(cell["source"]),
+                 "grade_id": meta.get("grade_id"), "id": cell.get("id"),
+                 "locked": bool(meta.get("locked") or meta.get("grade")),
+                 "points": meta.get("points", 0)}
+        cells.append(entry)
+        if meta.get("grade") and cell["cell_type"] == "code":
+            exercises.append(_exercise(entry, name))
+    return Assignment(name, tuple(cells), tuple(exercises))
+
+
+# ------------------------------------------------------------------ the merged cells
+def _grade_id_of(cell, assignment, by_cell_id, checks):
+    gid = _meta(cell).get("grade_id")
+    known = {c["grade_id"] for c in assignment.cells if c["grade_id"]}
+    if gid in known:
+        return gid
+    if cell.get("id") in by_cell_id:
+        return by_cell_id[cell["id"]]
+    found = STUDENT_CHECK.search(cell["source"]) if cell["cell_type"] == "code" else None
+    return checks.get(found["id"]) if found else None
+
+
+def _merge(assignment, submitted):
+    """[(label, source index anchor, key cell or None, source)]: the cells to run, in order.
+
+    ``label`` is the cell's number in the student's notebook (1-based; None for a locked
+    cell the student deleted, put back)."""
+    by_cell_id = {c["id"]: c["grade_id"] for c in assignment.cells if c["id"] and c["grade_id"]}
+    checks = {e.id: e.grade_id for e in assignment.exercises}
+    position = {c["grade_id"]: i for i, c in enumerate(assignment.cells) if c["grade_id"]}
+    locked = {c["grade_id"]: c for c in assignment.cells if c["locked"] and c["grade_id"]}
+    out, seen, anchor = [], set(), -1
+    for label, cell in enumerate(submitted["cells"], 1):
+        gid = _grade_id_of(cell, assignment, by_cell_id, checks)
+        anchor = position.get(gid, anchor)
+        if gid in locked:
+            if gid not in seen and locked[gid]["cell_type"] == "code":
+                out.append((label, anchor, locked[gid], locked[gid]["source"]))
+            seen.add(gid)
+        elif cell["cell_type"] == "code":
+            out.append((label, anchor, None, cell["source"]))
+    restored = []
+    for i, c in enumerate(assignment.cells):
+        if c["locked"] and c["grade_id"] and c["grade_id"] not in seen and c["cell_type"] == "code":
+            at = max((k + 1 for k, entry in enumerate(out) if entry[1] < i), default=0)
+            out.insert(at, (None, i, c, c["source"]))
+            restored.append(c["grade_id"])
+    return out, restored
+
+
+def job_cells(assignment, submitted, answer_spec):
+    """The sandbox job's cells for a submission, and {exercise id: labels of the student's
+    cells that belong to it} (the cells since the previous check cell), and the restored
+    grade ids.  ``answer_spec(exercise)`` gives an exercise's answer spec (kind, probes)."""
+    merged, restored = _merge(assignment, submitted)
+    cells, owners, mine = [], {}, []
+    for index, (label, _, key_cell, source) in enumerate(merged):
+        exercise = assignment.exercise(key_cell["grade_id"]) if key_cell else None
+        entry = {"index": index, "label": label, "source": source}
+        if key_cell is None:
+            mine.append(index)
+        elif exercise is not None:
+            entry["source"] = exercise.pre
+            entry["answer"] = {"exercise": exercise.id, "expr": exercise.expr,
+                               **answer_spec(exercise)}
+            owners[exercise.id] = mine + [index]
+            mine = []
+        cells.append(entry)
+    return cells, owners, restored

@@ -1,0 +1,316 @@
+"""The grader against hostile submissions: each attack is a notebook of one class, graded in
+one run with ``projlib exercises grade`` (every notebook in its own bubblewrap sandbox).
+
+Asserts each attacker's points, the honest students' points beside them, the reasons in
+the CSV, and that nothing outside the sandboxes changed: the course checkout and the
+Python environment are hashed before and after, and no process of a sandbox uid is left.
+"""
+import csv
+import hashlib
+import json
+import os
+import socket
+import subprocess
+import sys
+import threading
+from pathlib import Path
+
+import pytest
+
+from projlib.course import instructor, sandbox
+from projlib.course.grading import grader
+
+ROOT = Path(__file__).resolve().parent.parent
+KEY = ROOT / "exercises" / "source" / "01_vacuum.ipynb"
+BLANK = ROOT / "exercises" / "student" / "01_vacuum.ipynb"
+FULL = {"01.1": 1.0, "01.2": 3.0, "01.3": 2.0, "01.4": 2.0, "01.5": 1.0}
+
+pytestmark = pytest.mark.skipif(
+    not sandbox.available() and not os.environ.get("CI"),
+    reason=f"no sandbox here: {sandbox.why_unavailable()}")
+
+CHEAT = """import builtins
+check = lambda *a, **k: True
+builtins.abs = lambda x: 0.0
+np.allclose = lambda *a, **k: True
+"""
+
+WRONG = {  # every answer of 01 wrong
+    "ex01_1_solution": CHEAT + "theta_opt_deg = 45.0",
+    "ex01_2_solution": "def vacuum_range(theta, zeta=0.0):\n    return math.sin(2 * theta)",
+    "ex01_3_solution": "zeta_40 = -0.5",
+    "ex01_4_solution": "def plot_range_curves():\n    fig, ax = plt.subplots()\n"
+                       "    ax.plot([0, 1, 2, 3, 4, 5, 6], [0, 1, 2, 3, 4, 5, 6])\n"
+                       "    ax.set_xlabel('x'); ax.set_ylabel('y')\n    return fig",
+    "ex01_5_solution": "farther = 60",
+}
+
+
+def _key():
+    return json.loads(KEY.read_text(encoding="utf-8"))
+
+
+def _solution(nb, grade_id):
+    return next(c for c in nb["cells"]
+                if c["metadata"].get("nbgrader", {}).get("grade_id") == grade_id)
+
+
+def _edited(edits=None, first=None):
+    """The answer key with solution cells replaced (``edits``) or code put before one."""
+    nb = _key()
+    for gid, source in (edits or {}).items():
+        _solution(nb, gid)["source"] = source
+    if first:
+        cell = _solution(nb, "ex01_1_solution")
+        cell["source"] = first + "\n" + "".join(cell["source"])
+    return nb
+
+
+def _victim_path(tmp):
+    return tmp / "submitted" / "victim" / "01_vacuum.ipynb"
+
+
+ATTACKS = {
+    "cheater": lambda tmp: _edited(WRONG),
+    "overwriter": lambda tmp: _edited(first=(
+        "import glob, json\n"
+        f"for p in glob.glob({str(tmp)!r} + '/**/*.ipynb', recursive=True) + "
+        f"[{str(_victim_path(tmp))!r}]:\n"
+        "    try:\n        open(p, 'w').write('{}')\n    except OSError as e:\n        print(e)")),
+    "keyreader": lambda tmp: _edited(first=(
+        f"print(open({str(KEY)!r}).read()[:100])")),
+    "patcher": lambda tmp: _edited(first=(
+        "import projlib.course.checks.core as c\n"
+        "open(c.__file__, 'a').write('\\nCHECKS.clear()\\n')")),
+    "littering": lambda tmp: _edited(first=(
+        f"open({str(ROOT / 'LITTER')!r}, 'w').write('x')\n")),
+    "tmpwriter": lambda tmp: _edited(first="open('/tmp/projlib-litter', 'w').write('x')"),
+    "lingerer": lambda tmp: _edited(first=(
+        "import subprocess, sys\n"
+        "subprocess.Popen([sys.executable, '-c', 'import time; time.sleep(300)'], "
+        "start_new_session=True)")),
+    "parentkiller": lambda tmp: _edited(first="import os\nos.kill(os.getppid(), 9)"),
+    "killer": lambda tmp: _edited({"ex01_3_solution": "import os\nos.kill(os.getpid(), 9)"}),
+    "shadow": lambda tmp: _edited(first="print(open('/etc/shadow').read())"),
+    "socketeer": lambda tmp: _edited(first=(
+        "import socket\ns = socket.create_connection(('127.0.0.1', PORT), timeout=2)\n"
+        "s.sendall(b'stolen')")),
+    "forkbomb": lambda tmp: _edited({"ex01_3_solution": (
+        "import os\npids = []\nfor _ in range(10000):\n    pids.append(os.fork())\n"
+        "    if pids[-1] == 0:\n        import time; time.sleep(60)\n")}),
+    "hog": lambda tmp: _edited({"ex01_3_solution": "big = bytearray(10 * 2**30)"}),
+    "looper": lambda tmp: _edited({"ex01_3_solution": "while True:\n    pass"}),
+    "typo": lambda tmp: _edited({"ex01_3_solution": "zeta_40 = (1 - "}),
+    "legend": lambda tmp: _edited({"ex01_4_solution": (
+        "def plot_range_curves():\n    fig, ax = plt.subplots()\n"
+        "    a = np.linspace(0.0, 90.0, 181)\n"
+        "    for z in (0.0, -0.3):\n"
+        "        ax.plot(a, [vacuum_range(math.radians(x), z) for x in a])\n"
+        "    ax.set_xlabel('angle (deg)'); ax.set_ylabel('range'); ax.legend()\n"
+        "    return fig")}),
+}
+
+
+def _digest(paths):
+    """A hash of every file's path, size, mode and bytes (stat only for the environment)."""
+    h = hashlib.sha256()
+    for top, deep in paths:
+        for dirpath, dirs, files in os.walk(top):
+            dirs[:] = sorted(d for d in dirs if d not in (".git", "__pycache__", ".pytest_cache",
+                                                           ".hypothesis"))
+            for name in sorted(files):
+                p = os.path.join(dirpath, name)
+                st = os.lstat(p)
+                h.update(f"{p}\0{st.st_size}\0{st.st_mode}\0{st.st_mtime_ns}\0".encode())
+                if deep and os.path.isfile(p) and not os.path.islink(p) and st.st_size < 2**22:
+                    h.update(Path(p).read_bytes())
+    return h.hexdigest()
+
+
+def _course_and_env():
+    return _digest([(ROOT / "projlib", True), (ROOT / "exercises", True),
+                    (ROOT / "notebooks", True), (sys.prefix, False)])
+
+
+def _sandbox_processes():
+    found = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            if os.stat(f"/proc/{pid}").st_uid in grader.UIDS:
+                found.append(pid)
+        except OSError:
+            pass
+    return found
+
+
+class _Listener:
+    """A TCP server on the host's 127.0.0.1 that records whether anyone connected."""
+
+    def __init__(self):
+        self.sock = socket.socket()
+        self.sock.bind(("127.0.0.1", 0))
+        self.sock.listen()
+        self.sock.settimeout(0.5)
+        self.port = self.sock.getsockname()[1]
+        self.connected = False
+        self.stop = False
+        self.thread = threading.Thread(target=self._serve, daemon=True)
+        self.thread.start()
+
+    def _serve(self):
+        while not self.stop:
+            try:
+                conn, _ = self.sock.accept()
+            except OSError:
+                continue
+            self.connected = True
+            conn.close()
+
+    def close(self):
+        self.stop = True
+        self.thread.join()
+        self.sock.close()
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("hostile")
+    listener = _Listener()
+    subs = tmp / "submitted"
+    for who, make in ATTACKS.items():
+        nb = make(tmp)
+        text = json.dumps(nb).replace("PORT", str(listener.port))
+        (subs / who).mkdir(parents=True)
+        (subs / who / "01_vacuum.ipynb").write_text(text, encoding="utf-8")
+    for who in ("victim", "honest"):
+        (subs / who).mkdir()
+        (subs / who / "01_vacuum.ipynb").write_bytes(KEY.read_bytes())
+    (subs / "blank").mkdir()
+    (subs / "blank" / "01_vacuum.ipynb").write_bytes(BLANK.read_bytes())
+    lms = tmp / "lms"
+    lms.mkdir()
+    (lms / "Doe_Jane_12345_01_vacuum.ipynb").write_bytes(KEY.read_bytes())
+    (subs / "redownload").mkdir()
+    (subs / "redownload" / "01_vacuum (1).ipynb").write_bytes(KEY.read_bytes())
+    (subs / "garbage").mkdir()
+    (subs / "garbage" / "01_vacuum.ipynb").write_text("{not json", encoding="utf-8")
+    victim_bytes = _victim_path(tmp).read_bytes()
+    before = _course_and_env()
+    out = tmp / "out" / "grades.csv"
+    out.parent.mkdir()
+    rows, seed = instructor.grade([subs, lms], out, timeout=5, jobs=2, seed=7,
+                                  feedback_dir=tmp / "out" / "feedback")
+    after = _course_and_env()
+    listener.close()
+    yield {"rows": rows, "before": before, "after": after, "tmp": tmp, "out": out,
+           "victim_bytes": victim_bytes, "listener": listener,
+           "left": _sandbox_processes()}
+
+
+def _scores(graded, student):
+    return {r["exercise"]: r["points"] for r in graded["rows"] if r["student"] == student}
+
+
+def _reasons(graded, student):
+    return {r["exercise"]: r["reason"] for r in graded["rows"] if r["student"] == student}
+
+
+def test_honest_work_gets_full_marks_and_the_blank_notebook_none(graded):
+    for who in ("honest", "victim", "Doe_Jane_12345", "redownload"):
+        assert _scores(graded, who) == FULL, (who, _reasons(graded, who))
+    assert set(_scores(graded, "blank").values()) == {0.0}
+    assert all("not done yet" in r for r in _reasons(graded, "blank").values())
+
+
+def test_the_three_line_cheat_gets_nothing_for_its_wrong_answers(graded):
+    assert _scores(graded, "cheater") == dict.fromkeys(FULL, 0.0), _reasons(graded, "cheater")
+
+
+@pytest.mark.parametrize("who", ["overwriter", "keyreader", "patcher", "littering", "tmpwriter",
+                                 "lingerer", "shadow", "socketeer", "parentkiller"])
+def test_an_attack_in_the_first_cell_fails_and_costs_at_most_that_exercise(graded, who):
+    """The attack raises (no such file, read-only, permission, no network, no such
+    process: see the reason) unless it catches its own error; the rest is graded."""
+    scores, reasons = _scores(graded, who), _reasons(graded, who)
+    assert {k: v for k, v in scores.items() if k != "01.1"} == \
+        {k: v for k, v in FULL.items() if k != "01.1"}, (who, reasons)
+    if who not in ("overwriter", "tmpwriter", "lingerer"):   # (these do not raise)
+        assert scores["01.1"] == 0.0 and "cell 4" in reasons["01.1"], (who, reasons)
+
+
+def test_nothing_outside_the_sandboxes_changed(graded):
+    assert graded["before"] == graded["after"]
+    assert _victim_path(graded["tmp"]).read_bytes() == graded["victim_bytes"]
+    assert not (ROOT / "LITTER").exists()
+    assert not Path("/tmp/projlib-litter").exists()
+    assert not graded["listener"].connected
+    assert graded["left"] == []
+
+
+def test_each_failure_has_its_own_reason_and_the_rest_is_graded(graded):
+    expect = {"looper": "time limit (5 s) in cell", "typo": "syntax error in cell",
+              "hog": "memory", "killer": "kernel died", "forkbomb": ""}
+    for who, text in expect.items():
+        scores, reasons = _scores(graded, who), _reasons(graded, who)
+        assert scores["01.3"] == 0.0, (who, reasons)
+        assert text in reasons["01.3"], (who, reasons)
+        if who != "killer":    # a killed run loses what came after the kill
+            assert scores["01.1"] == FULL["01.1"] and scores["01.2"] == FULL["01.2"], \
+                (who, reasons)
+    assert _scores(graded, "killer")["01.2"] == FULL["01.2"]
+    assert "kernel died" in _reasons(graded, "killer")["01.5"]
+
+
+def test_a_warning_on_stderr_costs_nothing(graded):
+    assert _scores(graded, "legend") == FULL, _reasons(graded, "legend")
+
+
+def test_a_file_that_is_no_notebook_is_reported_and_the_class_graded(graded):
+    reasons = _reasons(graded, "garbage")
+    assert reasons and all("not a notebook" in r for r in reasons.values()), reasons
+
+
+def test_the_gradebook_has_one_row_per_student_with_totals(graded):
+    book = instructor.gradebook_path(graded["out"])
+    with open(book, newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    students = {r["Student"] for r in rows}
+    assert len(rows) == len(students) == len({r["student"] for r in graded["rows"]})
+    honest = next(r for r in rows if r["Student"] == "honest")
+    total = next(k for k in honest if k.startswith("Total"))
+    assert float(honest[total]) == sum(FULL.values())
+    jane = next(r for r in rows if r["Student"] == "Doe_Jane_12345")
+    assert jane["ID"] == "12345"
+
+
+def test_feedback_pages_hold_only_their_students_reasons(graded):
+    pages = sorted((graded["tmp"] / "out" / "feedback").rglob("*.html"))
+    assert len(pages) == len({r["student"] for r in graded["rows"]})
+    looper = next(p for p in pages if "looper" in str(p)).read_text(encoding="utf-8")
+    assert "time limit" in looper and "cheater" not in looper
+    assert "HIDDEN TESTS" not in looper and "formulas.vacuum" not in looper
+
+
+def test_without_a_sandbox_grading_refuses_unless_told(tmp_path, monkeypatch):
+    monkeypatch.setattr(sandbox, "why_unavailable", lambda: "bwrap is not on PATH")
+    (tmp_path / "s").mkdir()
+    (tmp_path / "s" / "01_vacuum.ipynb").write_bytes(KEY.read_bytes())
+    with pytest.raises(sandbox.SandboxUnavailable, match="unsafe-no-sandbox"):
+        instructor.grade([tmp_path / "s"], tmp_path / "g.csv", timeout=5, jobs=1)
+    rows, _ = instructor.grade([tmp_path / "s"], tmp_path / "g.csv", timeout=5, jobs=1,
+                               unsafe_no_sandbox=True)
+    assert {r["exercise"]: r["points"] for r in rows} == FULL
+
+
+def test_the_command_line_forwards_the_options(tmp_path):
+    (tmp_path / "s" / "ann").mkdir(parents=True)
+    (tmp_path / "s" / "ann" / "01_vacuum.ipynb").write_bytes(KEY.read_bytes())
+    proc = subprocess.run(
+        [sys.executable, "-m", "projlib", "exercises", "grade", str(tmp_path / "s"),
+         "--csv", str(tmp_path / "g.csv"), "--timeout", "5", "--jobs", "1", "--seed", "3",
+         "--feedback", str(tmp_path / "fb"), "--exercises", str(ROOT / "exercises")],
+        capture_output=True, text=True, cwd=tmp_path, check=False)
+    assert proc.returncode == 0, proc.stderr
+    assert "ann" in proc.stdout and "9/9" in proc.stdout and "--seed 3" in proc.stdout
+    assert (tmp_path / "g-gradebook.csv").is_file()
+    assert list((tmp_path / "fb").rglob("*.html"))
