@@ -29,7 +29,8 @@ help:
 	@echo "make bench      run the benchmarks (benchmarks/run.py)"
 	@echo "make exercises  re-execute the answer keys exercises/source/*.ipynb in place"
 	@echo "make release    write exercises/student/ from exercises/source/ (nbgrader)"
-	@echo "make grade SUBMISSIONS='DIR ...' [CSV=grades.csv]   autograde with nbgrader"
+	@echo "make grade SUBMISSIONS='DIR ...' [CSV=grades.csv] [TIMEOUT=S JOBS=N FEEDBACK=DIR KEEP=DIR]"
+	@echo "                grade each submission in a sandbox; CSV, gradebook CSV, HTML feedback"
 	@echo "make handout    the student hand-out (no answer keys): build/handout/ and"
 	@echo "                build/projlib-handout.tar.gz (python -m projlib handout)"
 	@echo "make clean      remove caches and generated figures; distclean also removes .venv"
@@ -106,10 +107,13 @@ exercises: $(STAMP)
 release: $(STAMP)
 	$(BIN)/python -m projlib exercises release
 
+# Each submission in its own sandbox (bubblewrap, as root); the options are forwarded when set.
 CSV ?= grades.csv
+GRADE_OPTS = $(if $(TIMEOUT),--timeout $(TIMEOUT)) $(if $(JOBS),--jobs $(JOBS)) \
+	$(if $(FEEDBACK),--feedback $(FEEDBACK)) $(if $(KEEP),--keep $(KEEP)) $(if $(SEED),--seed $(SEED))
 grade: $(STAMP)
-	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade SUBMISSIONS='submitted/*' [CSV=grades.csv]"; exit 2; }
-	$(BIN)/python -m projlib exercises grade $(SUBMISSIONS) --csv $(CSV)
+	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade SUBMISSIONS='submitted/*' [CSV=grades.csv] [TIMEOUT=30] [JOBS=N] [FEEDBACK=DIR] [KEEP=DIR] [SEED=N]"; exit 2; }
+	$(BIN)/python -m projlib exercises grade $(SUBMISSIONS) --csv $(CSV) $(GRADE_OPTS)
 
 # What students get: the allow-list projlib/course/handout.py HANDOUT, checked for answers.
 handout: $(STAMP)

@@ -262,9 +262,9 @@ def _numbers_in(expected):
     return out
 
 
-@pytest.mark.parametrize("exercise", [e for e, c in checks.CHECKS.items() if c.kind == "number"])
+@pytest.mark.parametrize("exercise", [e for e, c in checks.core.CHECKS.items() if c.kind == "number"])
 def test_no_hint_shows_the_expected_number(exercise):
-    expected = checks.CHECKS[exercise].expected()
+    expected = checks.core.CHECKS[exercise].expected()
     messages = [feedback(exercise, w())[1] for e, w, _ in CASES if e == exercise]
     messages += [feedback(exercise, x)[1] for x in (expected * 1.3, expected + 0.5, -1e3, 0.123)]
     for m in messages:
@@ -324,4 +324,17 @@ def test_every_check_of_the_notebooks_exists():
     for path in sorted(Path(__file__).parent.parent.glob("exercises/source/*.ipynb")):
         for cell in json.loads(path.read_text())["cells"]:
             ids.update(re.findall(r'check\("(\d\d\.\d)"', "".join(cell["source"])))
-    assert ids == set(checks.CHECKS)
+    assert ids == set(checks.core.CHECKS)
+
+
+def test_the_checks_public_names_hand_out_no_expected_value():
+    import projlib as pl
+    public = pl.checks
+    names = {n for n in dir(public) if not n.startswith("_")
+             and not isinstance(getattr(public, n), type(public))}
+    assert names == {"check", "exercises", "feedback"}, names
+    with pytest.raises(ImportError):
+        exec("from projlib.course.checks import CHECKS", {})
+    assert not hasattr(public, "CHECKS")
+    assert public.exercises()["01.1"].startswith("optimum angle in vacuum")
+    assert all(isinstance(v, str) for v in public.exercises().values())

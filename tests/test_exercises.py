@@ -106,7 +106,7 @@ def _solution_lines(source):
 
 def _expected_values_as_text(lesson):
     """Each numeric check's expected value of a lesson, in every common rounding."""
-    for exercise, c in checks.CHECKS.items():
+    for exercise, c in checks.core.CHECKS.items():
         if exercise.startswith(lesson) and c.kind == "number":
             value = float(c.expected())
             for digits in (4, 5, 6, 8):

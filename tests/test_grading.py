@@ -101,6 +101,14 @@ ATTACKS = {
     "hog": lambda tmp: _edited({"ex01_3_solution": "big = bytearray(10 * 2**30)"}),
     "looper": lambda tmp: _edited({"ex01_3_solution": "while True:\n    pass"}),
     "typo": lambda tmp: _edited({"ex01_3_solution": "zeta_40 = (1 - "}),
+    "memoriser": lambda tmp: _edited({"ex01_2_solution": (
+        "_TABLE = {(0.3, 0.0): formulas.vacuum_range(0.3, 0.0),\n"
+        "          (0.7, -0.3): formulas.vacuum_range(0.7, -0.3),\n"
+        "          (1.2, 0.1): formulas.vacuum_range(1.2, 0.1),\n"
+        "          (0.5, -1.0): formulas.vacuum_range(0.5, -1.0),\n"
+        "          (1.0, -0.05): formulas.vacuum_range(1.0, -0.05)}\n"
+        "def vacuum_range(theta, zeta=0.0):\n"
+        "    return _TABLE.get((theta, zeta), math.sin(2 * theta))")}),
     "legend": lambda tmp: _edited({"ex01_4_solution": (
         "def plot_range_curves():\n    fig, ax = plt.subplots()\n"
         "    a = np.linspace(0.0, 90.0, 181)\n"
@@ -314,3 +322,40 @@ def test_the_command_line_forwards_the_options(tmp_path):
     assert "ann" in proc.stdout and "9/9" in proc.stdout and "--seed 3" in proc.stdout
     assert (tmp_path / "g-gradebook.csv").is_file()
     assert list((tmp_path / "fb").rglob("*.html"))
+
+
+def test_answers_right_only_at_the_checks_own_inputs_lose_the_points(graded):
+    """The grader also asks at inputs drawn at grading time: a table of the public probes
+    (the student-side check's own inputs) earns nothing."""
+    scores, reasons = _scores(graded, "memoriser"), _reasons(graded, "memoriser")
+    assert scores["01.2"] == 0.0 and "wrong at" in reasons["01.2"], reasons
+
+
+LESSONS = ("02_drag", "03_lift", "04_combined", "05_perturbation", "06_runup", "07_real_sports")
+
+
+def test_every_exercise_of_every_lesson_is_judged_outside_the_kernel(tmp_path):
+    """The key of each lesson gets full marks and the untouched student version none, every
+    exercise judged by the grader (lesson 05's sympy answers included); the key with the
+    three-line cheat on top gets no more than the key."""
+    for name in LESSONS:
+        for who, src in (("key", KEY.parent), ("blank", BLANK.parent), ("cheat", KEY.parent)):
+            nb = json.loads((src / f"{name}.ipynb").read_text(encoding="utf-8"))
+            if who == "cheat":
+                first = next(c for c in nb["cells"]
+                             if c["metadata"].get("nbgrader", {}).get("solution"))
+                first["source"] = CHEAT + "".join(first["source"])
+            (tmp_path / who).mkdir(exist_ok=True)
+            (tmp_path / who / f"{name}.ipynb").write_text(json.dumps(nb), encoding="utf-8")
+    rows, _ = instructor.grade([tmp_path / w for w in ("key", "blank", "cheat")],
+                               tmp_path / "g.csv", timeout=20, jobs=2, seed=11)
+    by = {}
+    for r in rows:
+        by.setdefault((r["student"], r["assignment"]), []).append(r)
+    for name in LESSONS:
+        key, blank, cheat = (by[(w, name)] for w in ("key", "blank", "cheat"))
+        assert all(r["points"] == r["max_points"] > 0 for r in key), \
+            [(r["exercise"], r["reason"]) for r in key if r["reason"]]
+        # (the cheat can only lose: its abs breaks projlib's own arithmetic in the sandbox)
+        assert sum(r["points"] for r in cheat) <= sum(r["points"] for r in key)
+        assert all(r["points"] == 0 and r["reason"] for r in blank), blank

@@ -8,7 +8,9 @@ none is stored here.
 
 The machinery (Check, the verdicts, feedback, check) is core.py; each lesson's
 checks are a table in lesson01.py ... lesson07.py: a new exercise check is an
-entry there.
+entry there.  This package's public names (check, feedback, exercises) hand out
+verdicts and hints, not expected values; the grader (projlib.course.grading)
+judges in its own process.
 
 >>> import math
 >>> import projlib as pl
@@ -19,11 +21,16 @@ False
 ✓ 01.1: correct
 True
 """
-from . import lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07
-from .core import CHECKS, check, feedback
+from . import core, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07
+from .core import check, feedback
 
-__all__ = ["CHECKS", "check", "feedback"]
+__all__ = ["check", "exercises", "feedback"]
 
 for _lesson in (lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07):
-    CHECKS.update(_lesson.CHECKS)
+    core.CHECKS.update(_lesson.CHECKS)
 del _lesson
+
+
+def exercises():
+    """{exercise id: what it asks} for every exercise with a check (no expected values)."""
+    return {k: c.title for k, c in core.CHECKS.items()}
