@@ -1,7 +1,9 @@
 """projlib.course.checks: a typical wrong answer gets its specific hint, and no message
 ever shows the expected value."""
+import json
 import math
 import re
+from pathlib import Path
 
 import matplotlib
 import numpy as np
@@ -114,7 +116,7 @@ CASES = [
     ("01.1", lambda: math.radians(_opt(pl.Vacuum(), -0.3).theta_deg), "radians"),
     ("01.1", lambda: 45.0, "level-ground"),
     ("01.1", lambda: _opt(pl.Vacuum(), 0.3).theta_deg, "sign of zeta"),
-    ("01.1", lambda: "38.3", "string"),
+    ("01.1", lambda: "thirty-eight", "string"),
     ("01.1", lambda: [30.0, 40.0], "shape"),
     ("01.1", lambda: None, "None"),
     ("01.1", lambda: float("nan"), "NaN"),
@@ -211,10 +213,10 @@ CASES = [
     ("07.1", lambda: _golf_eps_d(half=1.0), "forgot the 1/2"),
     ("07.1", lambda: _golf_eps_d(radius_as_d=True), "diameter as the radius"),
     ("07.1", lambda: _golf_eps_d(grams=True), "grams"),
-    ("07.1", lambda: _golf_eps_d(g=1.0), "weight m g"),
-    ("07.1", lambda: _golf_eps_d(power=1), "square the launch speed"),
+    ("07.1", lambda: _golf_eps_d(g=1.0), "divides by the weight"),
+    ("07.1", lambda: _golf_eps_d(power=1), "launch speed squared"),
     ("07.1", lambda: _golf_eps_d() * 1.2 / sports.Air().density, "standard sea-level air"),
-    ("07.1", lambda: f"{_golf_eps_d():.3f}", "string"),
+    ("07.1", lambda: f"{_golf_eps_d():.3f} (about)", "string"),
     ("07.2", lambda: 0.0, "in vacuum"),
     ("07.2", lambda: _fly(1580.0, spin=0.0) - _fly(spin=0.0), "no backspin"),
     ("07.2", lambda: _fly(1580.0, angle=math.radians(28)) - _fly(angle=math.radians(28)),
@@ -272,12 +274,33 @@ def test_no_hint_shows_the_expected_number(exercise):
             assert rep not in m, (rep, m)
 
 
-def test_check_prints_a_tick_and_returns_true_for_the_right_answer(capsys):
-    assert check("06.3", runup.optimum(0.6, -0.3).theta_deg) is True
-    assert capsys.readouterr().out.startswith("✓ 06.3")
-    assert check("06.3", 12.0) is False
-    out = capsys.readouterr().out
-    assert out.startswith("✗ 06.3") and f"{runup.optimum(0.6, -0.3).theta_deg:.3g}" not in out
+def test_check_answers_a_tick_or_a_hint_and_prints_no_traceback(capsys):
+    right = check("06.3", runup.optimum(0.6, -0.3).theta_deg)
+    assert right and repr(right).startswith("✓ 06.3") and right == True  # noqa: E712
+    wrong = check("06.3", 12.0)
+    assert not wrong and repr(wrong).startswith("✗ 06.3")
+    assert f"{runup.optimum(0.6, -0.3).theta_deg:.3g}" not in repr(wrong) + wrong._repr_html_()
+    assert 'role="status"' in wrong._repr_html_() and capsys.readouterr().out == ""
+
+
+def test_check_by_name_says_in_one_line_what_is_not_answered_yet():
+    namespace = {}
+    verdict = eval('check("01.1", name="theta_opt_deg")', {"check": check, **namespace})
+    assert not verdict and "not answered yet" in repr(verdict) and "\n" not in repr(verdict)
+    found = eval('check("01.1", name="t")', {"check": check, "t": 45.0})
+    assert "level-ground" in repr(found)
+
+    def plot():
+        raise NotImplementedError()
+    assert "not done yet" in repr(eval('check("01.4", name="plot", call=True)',
+                                       {"check": check, "plot": plot}))
+
+
+def test_under_nbgrader_a_wrong_answer_raises_for_its_autograde(monkeypatch):
+    monkeypatch.setenv("NBGRADER_EXECUTION", "autograde")
+    with pytest.raises(AssertionError, match="06.3"):
+        check("06.3", 12.0)
+    assert check("06.3", runup.optimum(0.6, -0.3).theta_deg)
 
 
 @pytest.mark.parametrize("exercise, answer", [
@@ -338,3 +361,32 @@ def test_the_checks_public_names_hand_out_no_expected_value():
     assert not hasattr(public, "CHECKS")
     assert public.exercises()["01.1"].startswith("optimum angle in vacuum")
     assert all(isinstance(v, str) for v in public.exercises().values())
+
+
+def _hint_texts(c):
+    texts = [c.fallback] + ([c.near[1]] if c.near else [])
+    return texts + [hint for _, hint in (c.mistakes() if c.mistakes else [])]
+
+
+def _solution_lines():
+    root = Path(__file__).resolve().parent.parent / "exercises" / "source"
+    for nb in sorted(root.glob("*.ipynb")):
+        for cell in json.loads(nb.read_text(encoding="utf-8"))["cells"]:
+            src = "".join(cell["source"])
+            for block in re.findall(r"### BEGIN SOLUTION\n(.*?)### END SOLUTION", src, re.S):
+                yield from (ln.strip() for ln in block.splitlines()
+                            if len(ln.strip()) > 12 and not ln.strip().startswith("#"))
+
+
+def test_no_hint_gives_solution_code_a_call_to_type_or_an_expected_value():
+    lines = set(_solution_lines())
+    call = re.compile(r"\b(pl|projlib|runup|formulas|perturbation|sports|sympy|sp)\.\w+\(")
+    for exercise, c in checks.core.CHECKS.items():
+        values = []
+        if c.kind == "number":
+            v = float(c.expected())
+            values = [f"{v:.{d}g}" for d in (4, 5, 6)]
+        for hint in _hint_texts(c):
+            assert not call.search(hint), (exercise, hint)
+            assert not any(line in hint for line in lines), (exercise, hint)
+            assert not any(v in hint for v in values), (exercise, hint)

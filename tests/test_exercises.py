@@ -89,7 +89,8 @@ def test_the_answer_key_is_executed_without_errors_and_every_check_passes(name):
         assert cell["execution_count"] is not None, "commit the key executed"
         assert not [o for o in cell["outputs"] if o["output_type"] == "error"], _src(cell)
         if _meta(cell).get("grade"):
-            text = "".join("".join(o.get("text", "")) for o in cell["outputs"])
+            text = "".join("".join(o.get("text", "")) + "".join(o.get("data", {}).get("text/plain", ""))
+                           for o in cell["outputs"])
             assert "✓" in text and "✗" not in text, _src(cell)
 
 
@@ -136,9 +137,20 @@ def test_student_notebooks_hide_solutions_hidden_tests_outputs_and_values(name):
 def test_unsolved_student_cells_are_tagged_so_nbval_expects_their_error():
     for name in LESSONS:
         for cell in _load(STUDENT / f"{name}.ipynb")["cells"]:
-            if cell["cell_type"] == "code" and ("raise NotImplementedError()" in _src(cell)
-                                                or _meta(cell).get("grade")):
+            if cell["cell_type"] == "code" and "raise NotImplementedError()" in _src(cell):
                 assert "raises-exception" in cell["metadata"].get("tags", []), _src(cell)
+
+
+def test_check_cells_answer_in_one_line_and_never_raise_in_the_students_kernel():
+    """A check cell is ``check("NN.k", name=...)`` as its last line: unanswered, it says so
+    (no traceback, so no raises-exception tag); its verdict is shown, not asserted."""
+    for name in LESSONS:
+        for cell in _load(STUDENT / f"{name}.ipynb")["cells"]:
+            if cell["cell_type"] == "code" and _meta(cell).get("grade"):
+                last = _src(cell).strip().splitlines()[-1]
+                assert re.fullmatch(r'check\("\d\d\.\d", name="\w+"(, call=True)?\)', last), last
+                assert "assert" not in _src(cell)
+                assert "raises-exception" not in cell["metadata"].get("tags", []), last
 
 
 def test_release_rewrites_exercises_student_exactly(tmp_path):

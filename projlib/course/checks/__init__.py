@@ -1,4 +1,4 @@
-"""Feedback for the exercises: ``check("02.3", answer)`` prints ✓ or a hint.
+"""Feedback for the exercises: ``check("02.3", answer)`` answers ✓ or a hint.
 
 A hint names the likely mistake -- degrees where radians are expected, a sign
 error, a factor of 2 or g, right in vacuum but not with drag, the optimum of the
@@ -16,9 +16,7 @@ judges in its own process.
 >>> import projlib as pl
 >>> check("01.1", 45.0)
 ✗ 01.1: that is the level-ground optimum (zeta = 0); pass the landing height zeta = -0.3
-False
->>> check("01.1", pl.optimum_angle(pl.Vacuum(), zeta=-0.3).theta_deg)
-✓ 01.1: correct
+>>> bool(check("01.1", pl.optimum_angle(pl.Vacuum(), zeta=-0.3).theta_deg))
 True
 """
 from . import core, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07

@@ -10,7 +10,7 @@ import numpy as np
 
 import projlib as pl
 
-__all__ = ["CHECKS", "Check", "Sampled", "check", "feedback", "verdict"]
+__all__ = ["CHECKS", "Check", "Sampled", "Verdict", "check", "feedback", "verdict"]
 
 #: g in m/s^2: a dimensional formula is off by this factor (or by its inverse).
 G_SI = 9.81
@@ -48,8 +48,8 @@ def _type_hint(answer):
         return f"expected a number, got a bool ({answer!r})"
     if answer is None:
         return "expected a number, got None: did the cell assign the variable (not just print it)?"
-    if isinstance(answer, str):
-        return "expected a number, got a string: do not format it, assign the float itself"
+    if isinstance(answer, str) and _numeric_string(answer) is None:
+        return "expected a number, got a string that is no number: assign the number itself"
     if callable(answer):
         return "expected a number, got a function: call it and pass the result"
     if isinstance(answer, complex) or np.iscomplexobj(answer):
@@ -66,11 +66,23 @@ def _finite_hint(value):
     return None
 
 
+def _numeric_string(text):
+    """The number a string spells ("38.33", " 38.33 deg", "-0.21"), else None."""
+    text = text.strip().lower().removesuffix("°").removesuffix("deg").removesuffix("degrees")
+    try:
+        value = float(text.strip().replace("\u2212", "-"))
+    except ValueError:
+        return None
+    return value if math.isfinite(value) else None
+
+
 def _as_number(answer):
     """(float, None) or (None, hint) for an answer that should be one real number."""
     hint = _type_hint(answer)
     if hint:
         return None, hint
+    if isinstance(answer, str):
+        return _numeric_string(answer), None
     if isinstance(answer, (list, tuple, np.ndarray)):
         arr = np.asarray(answer)
         if arr.size != 1:
@@ -109,8 +121,8 @@ def _factor_hint(answer, expected, atol, rtol):
         if _ratio_close(answer, expected, f, max(rtol, 1e-6)):
             return f"off by a factor of 2 (yours is {text} what it should be)"
     if any(_ratio_close(answer, expected, f, _G_REL) for f in (G_SI, 1.0 / G_SI)):
-        return ("off by a factor of g: in the paper's dimensionless units g = 1 "
-                "(lengths in q_i^2/g, times in q_i/g)")
+        return ("off by a factor of g (9.81): in the paper's dimensionless units g = 1; "
+                "in SI units, divide by g exactly once")
     return None
 
 
@@ -308,6 +320,8 @@ def _verdict_function(c, func):
 
 def _verdict_choice(c, answer):
     expected = c.expected()
+    if isinstance(expected, int) and isinstance(answer, str) and _numeric_string(answer) is not None:
+        answer = _numeric_string(answer)          # "30" for 30
     if isinstance(answer, str) and isinstance(expected, str):
         if answer.strip().lower() == expected:
             return True, None
@@ -345,14 +359,89 @@ def verdict(exercise, answer, probes=None):
     return ok, ("correct" if ok else hint)
 
 
-def check(exercise, answer):
-    """Print ✓ or a hint for ``answer`` to ``exercise`` ("NN.k"); return True if correct.
+class Verdict:
+    """What :func:`check` answers: true when correct; shown in a notebook as one line,
+    ✓ or ✗ and the hint, wrapped at words (never a traceback)."""
 
-    Never prints or returns the expected value.
+    def __init__(self, exercise, ok, message):
+        self.exercise, self.ok, self.message = exercise, bool(ok), message
+
+    def __bool__(self):
+        return self.ok
+
+    def __eq__(self, other):
+        return self.ok == other if isinstance(other, bool) else NotImplemented
+
+    __hash__ = None
+
+    def __repr__(self):
+        return f"{'✓' if self.ok else '✗'} {self.exercise}: {self.message}"
+
+    def _repr_html_(self):
+        import html
+        colour, mark = ("#1b5e20", "✓") if self.ok else ("#8a1c1c", "✗")
+        return (f'<div role="status" style="white-space: normal; overflow-wrap: normal; '
+                f'word-break: normal; max-width: 80ch; color: {colour}">'
+                f'<strong>{mark} {html.escape(self.exercise)}</strong>: '
+                f'{html.escape(self.message)}</div>')
+
+
+_NO_ANSWER = object()
+
+
+def _named_answer(exercise, name, call, namespace):
+    """(answer, None) for the notebook's ``name`` (called when ``call``), else (None, hint)."""
+    if not isinstance(name, str) or name not in namespace:
+        return None, (f"not answered yet: run the cell above that defines {name} "
+                      "(after replacing `raise NotImplementedError()` with your code)")
+    answer = namespace[name]
+    if not call:
+        return answer, None
+    if not callable(answer):
+        return None, f"{name} should be a function (def {name}(): ...), got {type(answer).__name__}"
+    try:
+        return answer(), None
+    except NotImplementedError:
+        return None, NOT_DONE
+    except Exception as exc:  # noqa: BLE001 (the student's error, as a hint)
+        return None, f"your {name}() raised {type(exc).__name__}: {exc}"
+
+
+def _show(figure):
+    """Show a figure the check called for (in a notebook), then close it."""
+    try:
+        import matplotlib.pyplot as plt
+        from IPython.display import display
+    except ImportError:
+        return
+    if hasattr(figure, "savefig"):
+        display(figure)
+        plt.close(figure)
+
+
+def check(exercise, answer=_NO_ANSWER, *, name=None, call=False):
+    """✓ or a hint for an answer to ``exercise`` ("NN.k"), as a :class:`Verdict` (true when
+    correct); never the expected value.
+
+    ``check("01.1", theta)`` checks a value.  In the exercise notebooks' check cells,
+    ``check("01.1", name="theta_opt_deg")`` takes the notebook's variable of that name, so an
+    exercise not answered yet says so in one line; ``call=True`` calls it (a plotting
+    function) and shows the figure.  Under nbgrader (``NBGRADER_EXECUTION`` set) a wrong
+    answer raises AssertionError, so that nbgrader's own autograde counts it.
     """
-    ok, message = feedback(exercise, answer)
-    print(f"{'✓' if ok else '✗'} {exercise}: {message}")
-    return ok
+    import os
+    import sys
+    if name is not None:
+        answer, hint = _named_answer(exercise, name, call, sys._getframe(1).f_globals)
+        if call and hint is None:
+            _show(answer)
+        ok, message = (False, hint) if hint else feedback(exercise, answer)
+    else:
+        ok, message = feedback(exercise, None if answer is _NO_ANSWER else answer)
+    verdict = Verdict(exercise, ok, message)
+    if not ok and os.environ.get("NBGRADER_EXECUTION"):
+        raise AssertionError(repr(verdict))
+    return verdict
 
 
 # ------------------------------------------------------------------ reference values

@@ -18,12 +18,12 @@ def _vacuum_curves():
 CHECKS = {
     "01.1": Check(
         "optimum angle in vacuum, zeta = -0.3 (degrees)", "number",
-        lambda: optimum(pl.Vacuum(), zeta=-0.3).theta_deg, unit="deg", atol=1e-6,
+        lambda: optimum(pl.Vacuum(), zeta=-0.3).theta_deg, unit="deg", atol=0.01,
         mistakes=lambda: [
             (45.0, "that is the level-ground optimum (zeta = 0); pass the landing height zeta = -0.3"),
             (optimum(pl.Vacuum(), zeta=0.3).theta_deg,
              "sign of zeta: landing below the launch point is zeta < 0")],
-        fallback="not yet: use pl.optimum_angle with the Vacuum model and zeta"),
+        fallback="not yet: the vacuum model with the task's landing height, in degrees"),
     "01.2": Check(
         "vacuum_range(theta, zeta): range with a landing height", "function",
         formulas.vacuum_range, unit=None, atol=1e-10, rtol=1e-10,
@@ -36,16 +36,16 @@ CHECKS = {
              "that is the first crossing of y = zeta; the landing is the later root of y(t) = zeta"),
             (lambda th, z: formulas.vacuum_range(math.radians(th), z),
              "theta is already in radians: do not convert it again")],
-        fallback="not yet: solve y(T) = v T - T^2/2 = zeta for the later root T, then L = u T"),
+        fallback="not yet: the landing is the later root of y(T) = zeta; the range is x at that time"),
     "01.3": Check(
         "landing height at which the vacuum optimum is 40 degrees", "number",
         lambda: __import__("scipy.optimize").optimize.brentq(
             lambda z: formulas.vacuum_optimum_angle(z) - math.radians(40.0), -10.0, 0.0,
             xtol=1e-15),
-        atol=1e-9,
+        atol=1e-4,
         mistakes=lambda: [(1.0 - 1.0 / (2.0 * math.sin(40.0) ** 2),
                            "math.sin takes radians: convert 40 degrees first (math.radians)")],
-        fallback="not yet: solve sin^2(theta) = 1/(2 - 2 zeta) for zeta"),
+        fallback="not yet: start from Eq. 10 and solve it for zeta (with the angle in radians)"),
     "01.4": Check(
         "figure: range against angle for zeta = 0 and zeta = -0.3", "figure", None,
         judge=curve_judge(_vacuum_curves, what="range curve")),

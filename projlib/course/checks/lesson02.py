@@ -48,10 +48,9 @@ CHECKS = {
                 (0.5, (0.3, 0.4, 1.2, 0.9), 1.0, 0.7)),
         mistakes=lambda: [
             (lambda t, s, d, l: _mistaken_rhs(t, s, d, l, drag_power=0.0),
-             ("that is the linearized law (Eq. 9): in Eq. 4 the forces grow like q^2, "
-              "so du/dt = -eps_D q u - eps_L q v with q = sqrt(u^2 + v^2)")),
+             ("that is the linearized law (Eq. 9): in Eq. 4 the forces grow with the speed squared")),
             (lambda t, s, d, l: _mistaken_rhs(t, s, d, l, lift_sign=-1.0),
-             "sign error in the lift: backspin lifts, +eps_L q u in dv/dt (and -eps_L q v in du/dt)"),
+             "sign error in the lift: backspin lifts a ball that moves forward (check each lift term's sign)"),
             (lambda t, s, d, l: _mistaken_rhs(t, s, d, l, gravity=0.0), "gravity is missing in dv/dt"),
             (lambda t, s, d, l: _mistaken_rhs(t, s, d, l, gravity=G_SI),
              "off by a factor of g: in the dimensionless Eq. 4 gravity is -1, not -9.81"),
@@ -97,7 +96,7 @@ CHECKS = {
               "2 s(h) - s(2h)")),
             (_slope(_quadratic_drag_theta, 0.02),
              "that is the difference quotient s(2h); extrapolate: 2 s(h) - s(2h)")],
-        fallback="not yet: s(h) = (theta(h) - theta(0))/h; Richardson: 2 s(h) - s(2h)"),
+        fallback="not yet: combine the difference quotients at h and 2h so that their first-order errors cancel"),
     "02.5": Check(
         "which model lowers the optimum more at eps = 1: 'linear' or 'quadratic'?", "choice",
         lambda: "linear" if optimum(pl.LinearAero(alpha=1.0)).theta

@@ -52,7 +52,7 @@ CHECKS = {
             (lambda b: math.acos((b + math.sqrt(b * b + 8.0)) / 4.0), _EQ16_CLIP),
             (lambda b: float(np.arccos((-b + math.sqrt(b * b + 8.0)) / 4.0)),
              "sign error: lift lowers the optimum, so theta_opt falls as beta grows")],
-        fallback="not yet: Eq. 16, cos(theta_opt) = (beta + sqrt(beta^2 + 8))/4"),
+        fallback="not yet: compare with Eq. 16 in the paper, and mind what it gives for beta >= 1"),
     "03.2": Check(
         "linear_flight(alpha, beta, theta, t): Eq. 9 in closed form", "function",
         lambda a, b, th, t: _linear_xy(a, b, th, t), atol=1e-10, rtol=1e-10,
@@ -60,26 +60,26 @@ CHECKS = {
                 (0.5, 0.0, 1.0, np.linspace(0.0, 1.5, 4))),
         mistakes=lambda: [
             (lambda a, b, th, t: _linear_xy(a, b, th, t, lift_sign=-1.0),
-             "sign error in the lift: backspin lifts, dv/dt = -alpha v + beta u - 1"),
+             "sign error in the lift: backspin lifts a ball that moves forward"),
             (lambda a, b, th, t: _linear_xy(0.0, 0.0, th, t),
              "right in vacuum but not with drag and lift: include alpha and beta"),
             (lambda a, b, th, t: _linear_xy(a, b, th, t)[::-1],
              "x and y are swapped: return (x, y)")],
-        fallback="not yet: with w = u + iv, dw/dt = -(alpha - i beta) w - i; integrate twice"),
+        fallback="not yet: Eq. 9 is linear: solve it for the velocity, then integrate once more for the position"),
     "03.3": Check(
         "quadratic-law minus Eq. 16 optimum at eps_L = 0.5 (degrees)", "number",
         lambda: math.degrees(optimum(pl.QuadraticAero(eps_l=0.5)).theta
                              - formulas.lift_only_optimum_angle(0.5)),
-        unit="deg", atol=1e-6,
+        unit="deg", atol=1e-3,
         mistakes=lambda: [(0.0, ("the two optima are close but not equal: compute both to "
                                  "full precision and subtract"))],
-        fallback="not yet: pl.optimum_angle(pl.QuadraticAero(eps_l=0.5)) minus Eq. 16 at beta = 0.5"),
+        fallback="not yet: the quadratic law's optimum with lift only, minus Eq. 16's, at the task's values, in degrees"),
     "03.4": Check(
         "smallest beta at which the 85-degree flight lands behind the thrower", "number",
-        lambda: _loop_beta(math.radians(85.0)), atol=1e-8,
+        lambda: _loop_beta(math.radians(85.0)), atol=1e-4,
         near=(0.02, ("close, but not to the tolerance: the grid is too coarse, refine with a "
                      "root finder (scipy.optimize.brentq)")),
-        fallback="not yet: find the root in beta of formulas.lift_only_range(beta, 85 deg)"),
+        fallback="not yet: find where the 85-degree flight's range changes sign, with a root finder"),
     "03.5": Check(
         "figure: Eq. 15 range against angle for beta = 1.5", "figure", None,
         judge=curve_judge(_lift_curve, what="range curve")),

@@ -38,16 +38,16 @@ CHECKS = {
             (_eq13_first_order, "only the first order: add the alpha^2 term of Eq. 13"),
             (lambda a, r: formulas.perturbation_optimum_angle(a, -r),
              "sign error in the lift terms (r): lift lowers the optimum at first order")],
-        fallback="not yet: Eq. 13, pi/4 - alpha (sqrt2/6 + sqrt2/4 r) + alpha^2 (1/9 + r/6 - r^2/8)"),
+        fallback="not yet: Eq. 13 has a first-order and a second-order term in alpha: compare each with the paper"),
     "04.2": Check(
         "the r at which Eq. 13 is a straight line in alpha", "number", _straight_line_r,
-        atol=1e-9,
+        atol=1e-4,
         mistakes=lambda: [(float(min(np.roots([-1 / 8, 1 / 6, 1 / 9]).real)),
                            "that root is negative; the lift-to-drag ratio r is positive")],
-        fallback="not yet: solve 1/9 + r/6 - r^2/8 = 0 for r"),
+        fallback="not yet: a straight line in alpha has no alpha^2 term"),
     "04.3": Check(
         "optimum angle of the quadratic law, eps_D = eps_L = 0.5 (degrees)", "number",
-        lambda: optimum(pl.QuadraticAero(eps_d=0.5, eps_l=0.5)).theta_deg, unit="deg", atol=1e-5,
+        lambda: optimum(pl.QuadraticAero(eps_d=0.5, eps_l=0.5)).theta_deg, unit="deg", atol=0.01,
         mistakes=lambda: [
             (optimum(pl.LinearAero(alpha=0.5, beta=0.5)).theta_deg,
              "that is the optimum of the wrong model: the linearized Eq. 9"),
@@ -55,13 +55,13 @@ CHECKS = {
              "that is Eq. 13, an approximation for the linearized model"),
             (optimum(pl.QuadraticAero(eps_d=0.5)).theta_deg, "include the lift eps_L as well"),
             (45.0, "right in vacuum but not with drag and lift")],
-        fallback="not yet: pl.optimum_angle of pl.QuadraticAero with both coefficients"),
+        fallback="not yet: the quadratic law with both coefficients at the task's values; the optimum in degrees"),
     "04.4": Check(
         "measured order p of Eq. 13's error at r = 1 (alpha = 0.01, 0.02)", "number",
-        lambda: _order_of_error(1.0), atol=1e-3,
+        lambda: _order_of_error(1.0), atol=0.01,
         mistakes=lambda: [
             (_order_of_error(1.0) * math.log(2.0),
-             "you used the natural log: alpha doubles, so p = log2(e(2 alpha)/e(alpha))"),
+             "you used the natural log: alpha doubles from one to the other, so take the log to base 2"),
             (2.0 ** _order_of_error(1.0), "that is the ratio of the errors, not the exponent p")],
-        fallback="not yet: p = log2(e(0.02)/e(0.01)), e = |Eq. 13 - numerical optimum|"),
+        fallback="not yet: compare Eq. 13's errors at the two alphas on a log scale: the order is the slope"),
 }

@@ -110,21 +110,20 @@ CHECKS = {
     "05.1": Check(
         "coefficient of alpha^2 in theta_opt at r = 1", "number",
         lambda: float(pl.perturbation.series(2).theta_coefficients[2].subs(
-            pl.perturbation.series(2).symbols.r, 1)), atol=1e-12,
+            pl.perturbation.series(2).symbols.r, 1)), atol=1e-6,
         mistakes=lambda: [(1 / 9, "that is the drag-only coefficient: substitute r = 1")],
-        fallback="not yet: take theta_coefficients[2] of perturbation.series(2) at r = 1"),
+        fallback="not yet: the coefficient of alpha^2 of the series for theta_opt, at r = 1"),
     "05.2": Check(
         "T1: first-order flight time derived with sympy", "custom", None,
         judge=_sympy_check(_t1, _t1_mistakes), symbols=("u", "v", "r"), samples=_UVR),
     "05.3": Check(
         "coefficient of beta^3 in the Taylor series of Eq. 16", "number",
-        lambda: _eq16_taylor(3), atol=1e-12,
+        lambda: _eq16_taylor(3), atol=1e-6,
         mistakes=lambda: [(_eq16_taylor(2), "that is the beta^2 coefficient; expand one order more"),
                           (_eq16_taylor(1), "that is the beta^1 coefficient; expand to beta^3")],
-        fallback="not yet: sympy.series(acos((b + sqrt(b**2 + 8))/4), b, 0, 4)"),
+        fallback="not yet: expand Eq. 16 in beta with sympy to third order and read the coefficient"),
     "05.4": Check(
         "lowest order within 0.2 degree at alpha = 0.4, r = 0.5", "choice",
         lambda: _lowest_order(0.4, 0.5, 0.2),
-        fallback="not this one: compare perturbation.optimum_angle(0.4, 0.5, order=n) with the "
-                 "numerical optimum for n = 1, 2, 3, ..."),
+        fallback="not this one: compare each order's angle with the numerical optimum, order by order"),
 }

@@ -38,7 +38,7 @@ CHECKS = {
              "the square root is missing in Eq. 18"),
             (lambda g, th: g * math.cos(th) + math.sqrt(1 - (g * math.cos(th)) ** 2),
              "sin and cos swapped under the square root")],
-        fallback="not yet: Eq. 18 in units of w, q = gamma cos(theta) + sqrt(1 - gamma^2 sin^2(theta))"),
+        fallback="not yet: Eq. 18, with speeds in units of w"),
     "06.2": Check(
         "psi_opt(gamma, zeta): Eq. 20 without cancellation (radians)", "function",
         lambda g, z: runup.optimum(g, z).psi, unit="rad", atol=1e-13, rtol=1e-10,
@@ -50,12 +50,12 @@ CHECKS = {
         fallback="not yet: psi_opt solves the cubic Eq. 19; Eq. 20 is its closed form"),
     "06.3": Check(
         "shot put: theta_opt at gamma = 0.6, zeta = -0.3 (degrees)", "number",
-        lambda: runup.optimum(0.6, -0.3).theta_deg, unit="deg", atol=1e-6,
+        lambda: runup.optimum(0.6, -0.3).theta_deg, unit="deg", atol=0.01,
         mistakes=lambda: [
             (runup.optimum(0.6, -0.3).psi_deg,
              "that is psi_opt (relative to the platform); theta is the angle over the ground"),
             (optimum(pl.Vacuum(), zeta=-0.3).theta_deg, "right without a run-up: include gamma = 0.6")],
-        fallback="not yet: runup.optimum(gamma, zeta)"),
+        fallback="not yet: the run-up optimum at the task's gamma and zeta, in degrees"),
     "06.4": Check(
         "figure: theta_opt and psi_opt (degrees) against gamma, zeta = 0", "figure", None,
         judge=curve_judge(_runup_curves, x_unit_deg=False, what="curve")),

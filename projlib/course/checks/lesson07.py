@@ -91,24 +91,24 @@ CHECKS = {
         "eps_D of the golf preset at sea level by hand (Eqs. 3, 6)", "number",
         lambda: sports.dimensionless(_GOLF).eps_d, rtol=2e-3, atol=0.0,
         mistakes=lambda: [
-            (_eps_d_by_hand(half=1.0), "forgot the 1/2 in k = rho C_D A / 2 (Eq. 3)"),
+            (_eps_d_by_hand(half=1.0), "forgot the 1/2 of Eq. 3"),
             (_eps_d_by_hand(area_factor=4.0),
-             "used the diameter as the radius: A = pi (d/2)^2 = pi d^2/4"),
+             "used the diameter as the radius: the cross-section is a circle of diameter d"),
             (_eps_d_by_hand(area_factor=4.0 / math.pi),
              "the area is the ball's cross-section pi d^2/4, not d^2"),
             (_eps_d_by_hand(mass_factor=1000.0), "mass in grams: use kilograms (p.mass is in kg)"),
             (_eps_d_by_hand(mass_factor=1e-3), "mass in grams: use kilograms (p.mass is in kg)"),
             (_eps_d_by_hand(g=1.0),
-             "divide k q^2 by the weight m g, with g in m/s^2 (sports.Air().g)"),
-            (_eps_d_by_hand(speed_power=1), "eps_D = k q^2 / (m g): square the launch speed"),
+             "Eq. 6 divides by the weight, with g in m/s^2"),
+            (_eps_d_by_hand(speed_power=1), "Eq. 6 has the launch speed squared"),
             (_eps_d_by_hand(half=1.0, area_factor=4.0),
-             "two slips: the 1/2 in k = rho C_D A / 2, and A = pi d^2/4 with the diameter d")],
-        near=(0.15, ("close, but not within 0.2 %: use the standard sea-level air, "
-                     "sports.Air().density, and g = sports.Air().g")),
-        fallback="not yet: k = rho C_D A / 2 with A = pi d^2/4, then eps_D = k q^2/(m g)"),
+             "two slips: the 1/2 of Eq. 3, and the cross-section from the diameter")],
+        near=(0.15, ("close, but not within 0.2 %: use the standard sea-level air of the "
+                     "sports module, its density and its g")),
+        fallback="not yet: Eq. 3 gives k from the air, the drag coefficient and the cross-section; Eq. 6 then gives eps_D"),
     "07.2": Check(
         "metres a 46 m/s, 28 deg, 2000 rpm fly ball gains in Denver (1580 m)", "number",
-        _denver_gain, atol=1e-6, rtol=1e-9,
+        _denver_gain, atol=1e-3, rtol=0.0,
         mistakes=lambda: [
             (0.0, "in vacuum the air does not matter: use the quadratic law (the default model)"),
             (_denver_gain(spin=0.0), "that fly ball has no backspin: pass spin=2000 (rpm)"),
@@ -125,20 +125,19 @@ CHECKS = {
         fallback="not yet: the quadratic-law range at Air(altitude=1580) minus at Air()"),
     "07.3": Check(
         "the tennis lob's longest range in metres, from the dimensionless optimum", "number",
-        lambda: sports.optimum(_LOB).range, rtol=1e-6, atol=0.0,
+        lambda: sports.optimum(_LOB).range, atol=0.01, rtol=0.0,
         mistakes=lambda: [
             (_lob_range_m(unit="none"),
-             "that is the range in units of q^2/g: multiply by d.length_unit = q^2/g"),
+             "that is the range in units of q^2/g: convert it back to metres with the preset's length unit"),
             (_lob_range_m(unit="time"), "q/g is the unit of time; lengths are in q^2/g"),
             (_lob_range_m(unit="speed"), "lengths are in q^2/g: square the speed"),
             (_lob_range_m(unit="no_g"), "lengths are in q^2/g: divide by g too"),
             (_lob_range_m(zeta=False),
-             "you ignored the release height: pass zeta = d.zeta (the lob lands 1 m below its release)"),
+             "you ignored the release height: the lob lands 1 m below its release (the preset's zeta)"),
             (_lob_range_m(model=pl.LinearAero),
              "that is the linearized model (Eq. 9); use the quadratic law with eps_D, eps_L"),
             (_lob_range_m(model=pl.Vacuum), "that is the vacuum range: include the drag, eps_D")],
-        fallback="not yet: pl.optimum_angle(pl.QuadraticAero(d.eps_d, d.eps_l), zeta=d.zeta).range "
-                 "times q^2/g"),
+        fallback="not yet: the dimensionless optimum's range with the preset's eps_D, eps_L and zeta, back in metres"),
     "07.4": Check(
         "figure: the fly ball's trajectory in metres, equal aspect", "figure", None,
         judge=_fly_ball_judge),

@@ -7,8 +7,9 @@ cells (nbgrader ``locked`` or ``grade``) are matched by nbgrader ``grade_id``, e
 the cell's id, else -- for a check cell a tool stripped of its metadata -- by its
 ``check("NN.k", ...)`` call; every locked code cell comes from the key, an edited one is
 restored and a deleted one put back where it belongs.  Check cells do not run their
-``assert check(...)`` (nor the key's hidden tests): the line becomes an answer spec, the
-expression whose value the sandbox hands back.
+``check("NN.k", name="x")`` (or ``assert check("NN.k", x)``) nor the key's hidden tests:
+the line becomes an answer spec, the expression whose value the sandbox hands back
+(``x``, or ``x()`` for ``call=True``).
 """
 import re
 from dataclasses import dataclass
@@ -17,7 +18,8 @@ from ..checks.core import CHECKS
 
 __all__ = ["Assignment", "Exercise", "load_assignment", "job_cells"]
 
-CHECK_LINE = re.compile(r'^assert check\("(?P<id>\d\d\.\d+)", (?P<expr>.+)\)[ \t]*$', re.M)
+CHECK_LINE = re.compile(r'^(?:assert )?check\("(?P<id>\d\d\.\d+)", (?:name="(?P<name>\w+)"'
+                        r'(?P<call>, call=True)?|(?P<expr>.+))\)[ \t]*$', re.M)
 # (the markers spelled in two parts: the hand-out refuses a file that holds them whole)
 _TESTS = "HIDDEN " + "TESTS"
 HIDDEN = re.compile(rf"^### BEGIN {_TESTS}\n.*?^### END {_TESTS}[ \t]*$\n?", re.M | re.S)
@@ -61,8 +63,9 @@ def _exercise(cell, name):
         raise ValueError(f"{name}: check cell {cell['grade_id']} has no assert check(\"NN.k\", "
                          "answer) line of a known exercise")
     pre = (source[:found.start()] + source[found.end():]).strip("\n")
+    expr = found["expr"] or found["name"] + ("()" if found["call"] else "")
     return Exercise(found["id"], cell["grade_id"], float(cell["points"]),
-                    CHECKS[found["id"]].title, found["expr"].strip(), pre)
+                    CHECKS[found["id"]].title, expr.strip(), pre)
 
 
 def load_assignment(name, key):
