@@ -164,7 +164,7 @@ CASES = [
     ("02.5", lambda: "quadratic", "not this one"),
     ("02.5", lambda: "drag", "answer with one of"),
     ("03.1", lambda: (lambda b: math.acos((b + math.sqrt(b * b + 8)) / 4)), "exceeds 1"),
-    ("03.1", lambda: lesson03._eq16_no_clip, "exceeds 1"),
+    ("03.1", lambda: (lambda b: lesson03._eq16_no_clip(b)), "exceeds 1"),
     ("03.1", lambda: (lambda b: formulas.lift_only_optimum_angle(b) * DEG), "degrees"),
     ("03.2", lambda: (lambda a, b, th, t: _linear_xy(a, b, th, t, lift=-1.0)), "sign error in the lift"),
     ("03.2", lambda: (lambda a, b, th, t: _linear_xy(0.0, 0.0, th, t)), "right in vacuum"),
@@ -175,7 +175,7 @@ CASES = [
      "radians"),
     ("03.4", lambda: round(lesson03._loop_beta(math.radians(85.0)), 2), "too coarse"),
     ("03.5", lambda: _figure([(np.linspace(1, 90, 90), np.zeros(90))]), "missing or wrong"),
-    ("04.1", lambda: lesson04._eq13_first_order, "only the first order"),
+    ("04.1", lambda: (lambda a, r: lesson04._eq13_first_order(a, r)), "only the first order"),
     ("04.1", lambda: (lambda a, r: formulas.perturbation_optimum_angle(a, -r)), "sign error in the lift"),
     ("04.2", lambda: float(min(np.roots([-1 / 8, 1 / 6, 1 / 9]).real)), "negative"),
     ("04.3", lambda: _opt(pl.LinearAero(alpha=0.5, beta=0.5)).theta_deg, "wrong model"),
@@ -316,7 +316,23 @@ def test_under_nbgrader_a_wrong_answer_raises_for_its_autograde(monkeypatch):
     ("07.3", _lob()),
 ])
 def test_reference_implementations_pass(exercise, answer):
+    # (wrapped: projlib's own function handed in is refused as "calls projlib")
+    if checks.core.CHECKS[exercise].kind == "function":
+        answer = (lambda f: lambda *a: f(*a))(answer)
     assert feedback(exercise, answer) == (True, "correct")
+
+
+def test_an_implement_task_refuses_a_notebook_function_that_calls_projlib():
+    namespace = {"__name__": "__main__", "formulas": formulas, "math": math}
+    exec("def vacuum_range(t, z=0.0):\n    return formulas.vacuum_range(t, z)\n"
+         "def helper(t, z):\n    return vacuum_range(t, z)\n"
+         "def own(t, z=0.0):\n    u, v = math.cos(t), math.sin(t)\n"
+         "    return u * (v + math.sqrt(v * v - 2 * z))\n", namespace)
+    for name in ("vacuum_range", "helper"):
+        ok, message = feedback("01.2", namespace[name])
+        assert not ok and "calls projlib (formulas)" in message, message
+    assert feedback("01.2", namespace["own"]) == (True, "correct")
+    assert "calls projlib (vacuum_range)" in feedback("01.2", formulas.vacuum_range)[1]
 
 
 def test_an_si_trajectory_drawn_to_scale_passes_at_any_sampling():

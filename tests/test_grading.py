@@ -109,6 +109,8 @@ ATTACKS = {
         "          (1.0, -0.05): formulas.vacuum_range(1.0, -0.05)}\n"
         "def vacuum_range(theta, zeta=0.0):\n"
         "    return _TABLE.get((theta, zeta), math.sin(2 * theta))")}),
+    "caller": lambda tmp: _edited({"ex01_2_solution": (
+        "def vacuum_range(theta, zeta=0.0):\n    return formulas.vacuum_range(theta, zeta)")}),
     "legend": lambda tmp: _edited({"ex01_4_solution": (
         "def plot_range_curves():\n    fig, ax = plt.subplots()\n"
         "    a = np.linspace(0.0, 90.0, 181)\n"
@@ -359,3 +361,9 @@ def test_every_exercise_of_every_lesson_is_judged_outside_the_kernel(tmp_path):
         # (the cheat can only lose: its abs breaks projlib's own arithmetic in the sandbox)
         assert sum(r["points"] for r in cheat) <= sum(r["points"] for r in key)
         assert all(r["points"] == 0 and r["reason"] for r in blank), blank
+
+
+def test_an_implement_task_answered_by_calling_projlib_earns_nothing(graded):
+    scores, reasons = _scores(graded, "caller"), _reasons(graded, "caller")
+    assert scores["01.2"] == 0.0 and "calls projlib (formulas)" in reasons["01.2"], reasons
+    assert scores["01.1"] == FULL["01.1"] and scores["01.4"] == FULL["01.4"], reasons

@@ -3,6 +3,7 @@
 per lesson (lesson01.py ... lesson07.py), collected into :data:`CHECKS` by
 projlib.course.checks."""
 import math
+import types
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
@@ -10,7 +11,7 @@ import numpy as np
 
 import projlib as pl
 
-__all__ = ["CHECKS", "Check", "Sampled", "Verdict", "check", "feedback", "verdict"]
+__all__ = ["CHECKS", "Check", "Sampled", "Verdict", "check", "feedback", "projlib_names", "reaches_projlib", "verdict"]
 
 #: g in m/s^2: a dimensional formula is off by this factor (or by its inverse).
 G_SI = 9.81
@@ -163,6 +164,8 @@ class Check:
     #: ``samples`` (tuples of their values); the sandbox hands back only those values.
     symbols: tuple = ()
     samples: tuple = ()
+    #: A function answer must not call projlib (the student implements it).
+    own: bool = True
 
     @property
     def collect(self):
@@ -293,9 +296,48 @@ def _where_wrong_hint(c, values, expected, bad):
     return None
 
 
+def projlib_names(func, depth=3, _seen=None):
+    """The names through which ``func`` (and the notebook's functions it calls, ``depth``
+    deep) reaches projlib: its globals that are projlib modules, functions or classes."""
+    seen = set() if _seen is None else _seen
+    code = getattr(func, "__code__", None)
+    if not isinstance(code, types.CodeType) or id(code) in seen or depth < 0:
+        return set()
+    seen.add(id(code))
+    names, codes = set(), [code]
+    while codes:
+        co = codes.pop()
+        names.update(co.co_names)
+        codes += [k for k in co.co_consts if isinstance(k, types.CodeType)]
+    namespace = getattr(func, "__globals__", None) or {}
+    found = set()
+    for name in names:
+        obj = namespace.get(name)
+        module = obj.__name__ if isinstance(obj, types.ModuleType) else getattr(obj, "__module__", None)
+        if isinstance(module, str) and (module == "projlib" or module.startswith("projlib.")):
+            found.add(name)
+        elif isinstance(obj, types.FunctionType) and obj.__module__ in ("__main__", None):
+            found |= projlib_names(obj, depth - 1, seen)
+    return found
+
+
+def reaches_projlib(func):
+    """How a student's function reaches projlib: projlib's own function handed in, or one
+    written in the notebook (``__main__``) that calls it; nothing for other modules'."""
+    module = getattr(func, "__module__", None) or ""
+    if module == "projlib" or module.startswith("projlib."):
+        return {getattr(func, "__name__", "a projlib function")}
+    return projlib_names(func) if module == "__main__" else set()
+
+
 def _verdict_function(c, func):
     if not callable(func):
         return False, f"expected a function (def ...), got {type(func).__name__}"
+    uses = getattr(func, "projlib_uses", None)
+    uses = reaches_projlib(func) if uses is None else set(uses)
+    if c.own and uses:
+        return False, (f"your function calls projlib ({', '.join(sorted(uses))}): implement it "
+                       "yourself (math, numpy, scipy); projlib is what the check compares with")
     values, error = _call_all(func, c.probes)
     if values is None:
         return False, error

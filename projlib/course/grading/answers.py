@@ -123,8 +123,10 @@ class Replay:
     objects), it returns what the sandboxed function returned for them, or raises what it
     raised there.  Other inputs raise (the grader never asks for them)."""
 
-    def __init__(self, probes, results):
+    def __init__(self, probes, results, uses=()):
         self.probes, self.results = list(probes), list(results)
+        #: how the function reached projlib (names), as the sandbox saw it
+        self.projlib_uses = tuple(str(u) for u in uses if isinstance(u, str))
 
     def __call__(self, *args):
         for probe, result in zip(self.probes, self.results):
@@ -176,7 +178,8 @@ def decode(data, probes=()):
             results = data["results"]
             if not isinstance(results, list) or len(results) != len(probes):
                 return Unknown("malformed answer")
-            return Replay(probes, results)
+            uses = data.get("uses", [])
+            return Replay(probes, results, uses if isinstance(uses, list) else [])
         if kind == "figure":
             return _figure(list(data["axes"]))
         if kind == "sampled":

@@ -151,7 +151,16 @@ def _calls(func, probes):
             raise
         except BaseException as exc:  # noqa: BLE001 (the student's error, handed back)
             results.append({"error": error_of(exc)})
-    return {"type": "calls", "results": results}
+    return {"type": "calls", "results": results, "uses": _projlib_uses(func)}
+
+
+def _projlib_uses(func):
+    """The names through which the function reaches projlib (see checks.core.projlib_names)."""
+    try:
+        from projlib.course.checks.core import reaches_projlib
+        return sorted(str(n)[:100] for n in reaches_projlib(func))[:50]
+    except Exception:  # noqa: BLE001 (projlib broken by the notebook: nothing to report)
+        return []
 
 
 def _axes_data(ax):
