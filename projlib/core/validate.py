@@ -13,7 +13,8 @@ import numpy as np
 
 from ..errors import ParameterError
 
-__all__ = ["fmt", "is_real", "check_real", "check_angle", "check_int"]
+__all__ = ["fmt", "is_real", "check_real", "check_angle", "check_int", "check_choice",
+           "check_text", "check_instance", "check_bool", "check_reals", "show"]
 
 
 def fmt(x):
@@ -110,3 +111,52 @@ def check_int(name, value, low, high):
     if not low <= v <= high:
         raise ParameterError(f"{name} must be an integer in [{low}, {high}], got {v}")
     return v
+
+
+def show(value, limit=80):
+    """A short, safe text of any value for a message (a repr that raises or is huge is cut)."""
+    try:
+        text = repr(value)
+    except Exception:                               # a hostile __repr__
+        return f"a {type(value).__name__}"
+    return text if len(text) <= limit else f"{text[:limit]}... (a {type(value).__name__})"
+
+
+def check_choice(name, value, choices):
+    """One name of a closed set (strings); anything else, hashable or not, is refused."""
+    if isinstance(value, str) and value in choices:
+        return value
+    raise ParameterError(
+        f"{name} must be one of {', '.join(repr(c) for c in choices)}, got {show(value)}")
+
+
+def check_text(name, value, *, empty=True):
+    """A string (non-empty unless ``empty``)."""
+    if not isinstance(value, str) or (not empty and not value):
+        raise ParameterError(
+            f"{name} must be a{'' if empty else ' non-empty'} string, got {show(value)}")
+    return value
+
+
+def check_instance(name, value, kinds, what):
+    """An instance of ``kinds``; ``what`` says in words what is allowed."""
+    if not isinstance(value, kinds):
+        raise ParameterError(f"{name} must be {what}, got {show(value)}")
+    return value
+
+
+def check_bool(name, value):
+    """True or False (numpy's bools too); numbers and strings are refused."""
+    value = _scalar(value)
+    if not isinstance(value, (bool, np.bool_)):
+        raise ParameterError(f"{name} must be True or False, got {show(value)}")
+    return bool(value)
+
+
+def check_reals(name, values, low=-math.inf, high=math.inf, *, min_len=1, max_len=16, **kw):
+    """A short list or tuple of real numbers, each checked as :func:`check_real`; a tuple."""
+    if not isinstance(values, (list, tuple)) or not min_len <= len(values) <= max_len:
+        raise ParameterError(
+            f"{name} must be a list or tuple of {min_len} to {max_len} numbers, got "
+            f"{show(values)}")
+    return tuple(check_real(f"{name}[{i}]", v, low, high, **kw) for i, v in enumerate(values))

@@ -30,13 +30,15 @@ import csv
 import io
 import json
 import math
+import os
 from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from ..core.validate import check_real
+from ..core.validate import (check_bool, check_choice, check_instance, check_real, check_reals,
+                             check_text, show)
 from ..errors import ParameterError
-from ..flight import trajectory
+from ..flight import Trajectory, trajectory
 from ..models import LinearAero, QuadraticAero, Vacuum
 from ..optimum import optimum_angle
 from .data import MEASURED_DATA, PRESET_DATA, SOURCES, VERIFICATION
@@ -205,6 +207,9 @@ SPIN_RELATIONS = {
 
 def spin_parameter(diameter, spin, speed):
     """S = r omega / v (spin in rpm, speed in m/s)."""
+    diameter = check_real("diameter", diameter, 1e-3, 2.0)
+    spin = check_real("spin", spin, -MAX_SPIN, MAX_SPIN)
+    speed = check_real("speed", speed, 0.1, 150.0)
     return 0.5 * diameter * spin * 2.0 * math.pi / 60.0 / speed
 
 
@@ -258,6 +263,14 @@ class Projectile:
     def __post_init__(self):
         chk = lambda k, lo, hi: object.__setattr__(
             self, k, check_real(k, getattr(self, k), lo, hi))
+        check_text("name", self.name, empty=False)
+        check_text("note", self.note)
+        check_instance("estimates", self.estimates, tuple, "a tuple of attribute names")
+        check_instance("sources", self.sources, dict, "a dict attribute -> citation")
+        check_instance("ranges", self.ranges, dict, "a dict attribute -> (low, high)")
+        if self.observed_angle_deg is not None:
+            object.__setattr__(self, "observed_angle_deg", check_reals(
+                "observed_angle_deg", self.observed_angle_deg, -90.0, 90.0))
         chk("mass", 1e-4, 500.0)
         if self.diameter is None and self.frontal_area is None:
             raise ParameterError("diameter or frontal_area must be given, got neither")
@@ -272,9 +285,8 @@ class Projectile:
         chk("release_height", -10.0, 100.0)
         chk("landing_height", -10.0, 100.0)
         chk("spin_rpm", 0.0, 20000.0)
-        if self.spin_relation is not None and self.spin_relation not in SPIN_RELATIONS:
-            raise ParameterError(f"spin_relation must be one of {sorted(SPIN_RELATIONS)}, "
-                                 f"got {self.spin_relation!r}")
+        if self.spin_relation is not None:
+            check_choice("spin_relation", self.spin_relation, sorted(SPIN_RELATIONS))
         if (self.runup_speed is None) != (self.projection_speed is None):
             raise ParameterError("runup_speed and projection_speed go together")
         if self.runup_speed is not None:
@@ -318,7 +330,7 @@ class Projectile:
 
 def lift_coefficient(projectile, spin, speed):
     """C_L of ``projectile`` at ``spin`` rpm and ``speed`` m/s (see :data:`SPIN_RELATIONS`)."""
-    return projectile.lift_for_spin(spin, check_real("speed", speed, 0.1, 150.0))
+    return _preset(projectile).lift_for_spin(spin, check_real("speed", speed, 0.1, 150.0))
 
 
 def _presets():
@@ -335,7 +347,7 @@ def _preset(projectile):
     if isinstance(projectile, str) and projectile in PRESETS:
         return PRESETS[projectile]
     raise ParameterError(f"projectile must be a Projectile or one of {list(PRESETS)}, "
-                         f"got {projectile!r}")
+                         f"got {show(projectile)}")
 
 
 # ---------------------------------------------------------------------------
@@ -452,11 +464,19 @@ def make_model(model, d):
     the hook for any further core model (wind, ...), which then flies through
     ``pl.trajectory`` and ``pl.optimum_angle`` unchanged.
     """
+    check_instance("d", d, Dimensionless, "a projlib.sports.Dimensionless")
     if callable(model):
         return model(d)
-    if model not in MODELS:
-        raise ParameterError(f"model must be one of {list(MODELS)} or a callable, got {model!r}")
-    return MODELS[model](d)
+    return MODELS[_check_model(model)](d)
+
+
+def _check_model(model):
+    """A model name of :data:`MODELS` or a callable."""
+    if callable(model):
+        return model
+    if isinstance(model, str) and model in MODELS:
+        return model
+    raise ParameterError(f"model must be one of {list(MODELS)} or a callable, got {show(model)}")
 
 
 def _model_name(model):
@@ -511,6 +531,7 @@ def flight(projectile, speed=None, angle_deg=None, *, release_height=None, landi
     20.856
     """
     p = _preset(projectile)
+    _check_model(model)
     a = check_real("angle_deg", p.angle_deg if angle_deg is None else angle_deg, 0.0, 90.0)
     d = dimensionless(p, speed, air=air, spin=spin, release_height=release_height,
                       landing_height=landing_height, drag_coefficient=drag_coefficient)
@@ -570,7 +591,9 @@ def optimum(projectile, speed=None, *, model="quadratic", air=None, spin=0.0,
     (42.16, 21.13)
     """
     p = _preset(projectile)
-    v_run = runup_speed
+    _check_model(model)
+    runup = check_bool("runup", runup)
+    v_run = None if runup_speed is None else check_real("runup_speed", runup_speed, 0.0, 50.0)
     if v_run is None and runup and p.has_runup:
         v_run = p.runup_speed
     if v_run is not None and v_run > 0.0:
@@ -599,6 +622,8 @@ MEASURED_KINDS = {
 def half_speed_distance(f):
     """Horizontal distance (m) from release to where the speed first falls to half its
     launch value, interpolated between samples; None if it never does before landing."""
+    check_instance("f", f, (SIFlight, Trajectory), "an SIFlight (projlib.sports.flight) or a "
+                   "Trajectory")
     speed = np.hypot(f.u, f.v)
     below = np.nonzero(speed <= 0.5 * speed[0])[0]
     if below.size == 0:
@@ -633,13 +658,24 @@ class MeasuredFlight:
     kind: str = "range"
 
     def __post_init__(self):
-        if self.kind not in MEASURED_KINDS:
-            raise ParameterError(f"kind must be one of {list(MEASURED_KINDS)}, got {self.kind!r}")
+        for name in ("name", "quantity", "source"):
+            check_text(name, getattr(self, name))
+        check_choice("preset", self.preset, list(PRESETS))
+        check_choice("kind", self.kind, list(MEASURED_KINDS))
+        check_instance("estimated", self.estimated, tuple, "a tuple of field names")
+        for name, low, high in _MEASURED_RANGES:
+            object.__setattr__(self, name, check_real(name, getattr(self, name), low, high))
 
     @property
     def projectile(self):
         return PRESETS[self.preset]
 
+
+#: the numeric fields of a MeasuredFlight and their ranges (those of flight() and Air)
+_MEASURED_RANGES = (("speed", 0.1, 150.0), ("angle_deg", 0.0, 90.0),
+                    ("spin_rpm", -MAX_SPIN, MAX_SPIN), ("release_height", -10.0, 100.0),
+                    ("landing_height", -10.0, 100.0), ("altitude", -500.0, 11000.0),
+                    ("measured_range", 0.0, 1e4))
 
 #: The measured flights of lesson 07.
 MEASURED = tuple(MeasuredFlight(**m) for m in MEASURED_DATA)
@@ -656,7 +692,15 @@ def compare_measured(measured, drag_coefficients=None, models=("vacuum", "linear
     (low, high), ``quadratic_range_cd`` = the quadratic law's predictions at
     those C_D (the effect of the C_D uncertainty).
     """
-    m = measured
+    m = check_instance("measured", measured, MeasuredFlight, "a projlib.sports.MeasuredFlight "
+                       "(e.g. one of projlib.sports.MEASURED)")
+    if drag_coefficients is not None:
+        drag_coefficients = check_reals("drag_coefficients", drag_coefficients, 0.0, 5.0)
+    if not isinstance(models, (list, tuple)) or not 1 <= len(models) <= len(MODELS) + 8:
+        raise ParameterError(f"models must be a list or tuple of names of {list(MODELS)} (or "
+                             f"callables), got {show(models)}")
+    for name in models:
+        _check_model(name)
     air = Air(altitude=m.altitude)
     kw = {"air": air, "spin": m.spin_rpm, "release_height": m.release_height,
           "landing_height": m.landing_height}
@@ -680,6 +724,12 @@ def compare_measured(measured, drag_coefficients=None, models=("vacuum", "linear
 def preset_table(air=None, names=None, model="quadratic"):
     """One row per preset: eps_D, eps_L at the typical speed and spin, the
     dimensionless optimum (level landing, no run-up) and the SI optimum."""
+    _check_model(model)
+    if names is not None:
+        if not isinstance(names, (list, tuple)) or not names:
+            raise ParameterError(f"names must be a non-empty list of preset names of "
+                                 f"{list(PRESETS)}, got {show(names)}")
+        names = [check_choice("names", name, list(PRESETS)) for name in names]
     rows = []
     for name in (names or PRESETS):
         p = PRESETS[name]
@@ -715,12 +765,14 @@ def to_csv(obj, path=None):
             w.writerow([_cell(r.get(k)) for k in keys])
     text = buf.getvalue()
     if path is not None:
-        with open(path, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
+        _write(path, text, newline="")
     return text
 
 
 def _rows(obj):
+    if not isinstance(obj, (SIOptimum, list, tuple)):
+        raise ParameterError(f"obj must be an SIFlight, an SIOptimum or a list of them or of "
+                             f"dicts, got {show(obj)}")
     rows = [obj] if isinstance(obj, SIOptimum) else list(obj)
     out = []
     for r in rows:
@@ -729,7 +781,7 @@ def _rows(obj):
             r = {f.name: getattr(r, f.name) for f in fields(r) if f.name != "dimensionless"}
             r.update(eps_d=d.eps_d, eps_l=d.eps_l, zeta=d.zeta, gamma=d.gamma)
         if not isinstance(r, dict):
-            raise ParameterError(f"expected an SIFlight, an SIOptimum or dicts, got {r!r}")
+            raise ParameterError(f"expected an SIFlight, an SIOptimum or dicts, got {show(r)}")
         out.append(r)
     return out
 
@@ -746,9 +798,20 @@ def to_json(obj, path=None):
         data = _rows(obj)
     text = json.dumps(data)
     if path is not None:
-        with open(path, "w", encoding="utf-8") as fh:
-            fh.write(text)
+        _write(path, text)
     return text
+
+
+def _write(path, text, newline=None):
+    """Write ``text`` to ``path``; an error names the path (a ParameterError for no path)."""
+    if not isinstance(path, (str, os.PathLike)) or not os.fspath(path):
+        raise ParameterError(f"path must be a non-empty file name, got {show(path)}")
+    try:
+        with open(path, "w", encoding="utf-8", newline=newline) as fh:
+            fh.write(text)
+    except OSError as exc:                  # e.g. EIO on close: no file name of its own
+        raise OSError(exc.errno, f"cannot write {os.fspath(path)!r}: "
+                      f"{exc.strerror or exc}", os.fspath(path)) from None
 
 
 def _cell(v):
