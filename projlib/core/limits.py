@@ -4,7 +4,7 @@ One constant per limit, so that every entry point agrees.
 """
 import numpy as np
 
-__all__ = ["MAX_COEFFICIENT", "MAX_DOWNFORCE", "ZETA_MIN", "ZETA_MAX", "SPEED_MAX", "SPEED_MIN", "GAMMA_MAX",
+__all__ = ["MAX_COEFFICIENT", "MAX_DOWNFORCE", "ZETA_MIN", "ZETA_MAX", "SPEED_MAX", "SPEED_MIN", "GAMMA_MAX", "EQ20_GAMMA_MIN",
            "MAX_TURNS", "MAX_FLIGHT_STEPS", "MAX_SEARCH_STEPS", "MAX_CURVE_STEPS",
            "RTOL", "ATOL", "SEARCH_RTOL", "ROOT_XTOL", "ROOT_RTOL", "TOUCH_TOL_EXACT",
            "TOUCH_TOL_INTEGRATED", "touch_tolerance"]
@@ -30,6 +30,9 @@ SPEED_MAX = 1000.0
 SPEED_MIN = 1e-100
 #: Largest run-up speed ratio gamma = V/w.
 GAMMA_MAX = 1000.0
+#: Smallest gamma of the literal Eq. 20 (runup.eq20_cos_psi): below it 1/(6 gamma)
+#: overflows for subnormal gammas (the formula is 0/0 at gamma = 0).
+EQ20_GAMMA_MIN = 1e-100
 #: Largest number of turning points followed before a looping flight is given up.
 MAX_TURNS = 2000
 #: Integration steps after which one flight is given up (TooManyLoopsError):

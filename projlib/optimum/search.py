@@ -21,7 +21,8 @@ with drag and lift as well.
 """
 import math
 
-from ..core.validate import check_real
+from ..core.validate import check_real, show
+from ..errors import ParameterError
 from ..flight import fast_paths
 from ..paper import runup as _runup
 from .newton import newton_optimum
@@ -141,8 +142,15 @@ def initial_slope(angle_of, h=1e-3, angle0=None):
     >>> round(s, 5)          # -sqrt(2)/6, Eq. 13
     -0.2357
     """
+    if not callable(angle_of):
+        raise ParameterError(f"angle_of must be a callable eps -> angle in radians, got "
+                             f"{show(angle_of)}")
     h = check_real("h", h, 0.0, 0.1, low_open=True)
-    base = angle_of(0.0) if angle0 is None else check_real("angle0", angle0)
-    s1 = (angle_of(h) - base) / h
-    s2 = (angle_of(2.0 * h) - base) / (2.0 * h)
+
+    def angle(eps):
+        return check_real(f"angle_of({eps!r})", angle_of(eps), -math.pi, math.pi)
+
+    base = angle(0.0) if angle0 is None else check_real("angle0", angle0, -math.pi, math.pi)
+    s1 = (angle(h) - base) / h
+    s2 = (angle(2.0 * h) - base) / (2.0 * h)
     return float(2.0 * s1 - s2)

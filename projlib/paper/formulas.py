@@ -64,7 +64,12 @@ def _check_coefficient(name, value):
 def check_angles(name, value):
     """A scalar angle (-> float) or an array of angles in [0, pi/2] (-> float array)."""
     if isinstance(value, (np.ndarray, list, tuple)):
-        arr = np.asarray(value)
+        try:
+            arr = np.asarray(value)
+        except (ValueError, TypeError, RecursionError):
+            raise ParameterError(f"{name} must be a real number or an array of real numbers "
+                                 f"in [0, pi/2], got a ragged or recursive {type(value).__name__}"
+                                 ) from None
         if arr.dtype == bool or not (np.issubdtype(arr.dtype, np.integer)
                                      or np.issubdtype(arr.dtype, np.floating)):
             raise ParameterError(
@@ -183,8 +188,8 @@ def vacuum_flight_time(theta, zeta=0.0):
     >>> vacuum_flight_time(math.pi / 2)
     2.0
     """
-    scalar = np.ndim(theta) == 0
     theta = check_angles("theta", theta)
+    scalar = np.ndim(theta) == 0
     zeta = _check_zeta(zeta)
     sin_theta, descent = _vacuum_descent(theta, zeta)
     return _output(sin_theta + descent, scalar)
@@ -220,8 +225,8 @@ def vacuum_range(theta, zeta=0.0):
     >>> round(vacuum_range(0.0, zeta=-0.5), 15)
     1.0
     """
-    scalar = np.ndim(theta) == 0
     theta = check_angles("theta", theta)
+    scalar = np.ndim(theta) == 0
     zeta = _check_zeta(zeta)
     sin_theta, descent = _vacuum_descent(theta, zeta)
     return _output(np.cos(theta) * (sin_theta + descent), scalar)
@@ -316,9 +321,9 @@ def lift_only_flight_time(beta, theta):
     >>> round(lift_only_flight_time(2.0, 0.0), 15) == round(math.pi, 15)
     True
     """
-    scalar = np.ndim(theta) == 0
     beta = _check_coefficient("beta", beta)
     theta = check_angles("theta", theta)
+    scalar = np.ndim(theta) == 0
     return _output(_lift_only(beta, theta)[0], scalar)
 
 
@@ -353,9 +358,9 @@ def lift_only_range(beta, theta):
     >>> round(lift_only_range(2.0, 0.0), 15) == round(math.pi / 2, 15)
     True
     """
-    scalar = np.ndim(theta) == 0
     beta = _check_coefficient("beta", beta)
     theta = check_angles("theta", theta)
+    scalar = np.ndim(theta) == 0
     return _output(_lift_only(beta, theta)[1], scalar)
 
 

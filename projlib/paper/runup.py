@@ -33,11 +33,14 @@ imports no other projlib physics (and scipy only lazily, in
 :func:`brute_force_optimum`).
 """
 import math
-import numbers
 from dataclasses import dataclass
 
-from ..core.limits import GAMMA_MAX, ZETA_MIN  # one range per parameter, shared with optimum
-from ..core.validate import check_angle, check_real
+from ..core.limits import (  # one range per parameter, shared with optimum
+    EQ20_GAMMA_MIN,
+    GAMMA_MAX,
+    ZETA_MIN,
+)
+from ..core.validate import check_angle, check_real, fmt
 from ..errors import ConvergenceError, NoLandingError, ParameterError
 
 __all__ = [
@@ -66,12 +69,12 @@ def _gamma(gamma):
 
 def _zeta(zeta):
     """zeta for an optimum: strictly below 1/2."""
-    if isinstance(zeta, numbers.Real) and not isinstance(zeta, bool) and zeta >= 0.5 \
-            and math.isfinite(zeta):
+    z = check_real("zeta", zeta, ZETA_MIN, math.inf, allowed=f"[{fmt(ZETA_MIN)}, 0.5)")
+    if z >= 0.5:
         raise ParameterError(
             "zeta must be < 0.5 (in units of w**2/g: a landing at or above the apex "
-            f"w**2/(2g) of a vertical projection has no optimum), got {float(zeta)!r}")
-    return check_real("zeta", zeta, ZETA_MIN, 0.5, high_open=True)
+            f"w**2/(2g) of a vertical projection has no optimum), got {z!r}")
+    return z
 
 
 def _zeta_flight(zeta):
@@ -378,7 +381,7 @@ def eq20_cos_psi(gamma, zeta=0.0):
     Parameters
     ----------
     gamma : float
-        Speed ratio V/w, in (0, 1000]; gamma = 0 is 0/0 (the vacuum limit is
+        Speed ratio V/w, in [1e-100, 1000]; gamma = 0 is 0/0 (the vacuum limit is
         cos(psi)**2 = (1 - 2 zeta)/(2 - 2 zeta)).
     zeta : float
         Landing height in units of w**2/g, in [-1000, 0.5).
@@ -388,7 +391,7 @@ def eq20_cos_psi(gamma, zeta=0.0):
     >>> round(eq20_cos_psi(1.0, 0.0), 12)      # psi = 60 deg
     0.5
     """
-    g = check_real("gamma", gamma, 0.0, GAMMA_MAX, low_open=True)
+    g = check_real("gamma", gamma, EQ20_GAMMA_MIN, GAMMA_MAX)
     z = _zeta(zeta)
     b = g * g + 2.0 - 2.0 * z
     cos_phi = 54.0 * g * g * (1.0 - 2.0 * z) / b ** 3 - 1.0

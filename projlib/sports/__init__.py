@@ -35,8 +35,15 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from ..core.validate import (check_bool, check_choice, check_instance, check_real, check_reals,
-                             check_text, show)
+from ..core.validate import (
+    check_bool,
+    check_choice,
+    check_instance,
+    check_real,
+    check_reals,
+    check_text,
+    show,
+)
 from ..errors import ParameterError
 from ..flight import Trajectory, trajectory
 from ..models import LinearAero, QuadraticAero, Vacuum

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 import projlib as pl
+from projlib.core.validate import show
 
 __all__ = ["CHECKS", "Check", "Sampled", "check", "feedback", "verdict"]
 
@@ -52,9 +53,16 @@ def _type_hint(answer):
         return "expected a number, got a string: do not format it, assign the float itself"
     if callable(answer):
         return "expected a number, got a function: call it and pass the result"
-    if isinstance(answer, complex) or np.iscomplexobj(answer):
+    if isinstance(answer, complex) or _complex_array(answer):
         return "expected a real number, got a complex one: a square root of a negative number?"
     return None
+
+
+def _complex_array(answer):
+    try:
+        return bool(np.iscomplexobj(answer))
+    except Exception:                   # a ragged or recursive list is no array at all
+        return False
 
 
 def _finite_hint(value):
@@ -79,7 +87,10 @@ def _as_number(answer):
         answer = arr.reshape(()).item()
     try:
         value = float(answer)
-    except (TypeError, ValueError):
+    except OverflowError:
+        return None, ("your answer is an integer too large for a float (beyond 1.8e308): "
+                      "look for a power or factorial that grew too fast")
+    except Exception:                   # TypeError, ValueError, or a __float__ that raises
         return None, f"expected a number, got {type(answer).__name__}"
     hint = _finite_hint(value)
     return (None, hint) if hint else (value, None)
@@ -329,9 +340,9 @@ def feedback(exercise, answer):
 def verdict(exercise, answer, probes=None):
     """:func:`feedback`, with a function answer called at ``probes`` instead of the check's
     own (the grader's inputs chosen at grading time)."""
-    if exercise not in CHECKS:
+    if not isinstance(exercise, str) or exercise not in CHECKS:
         raise pl.ParameterError(
-            f"exercise must be one of {', '.join(sorted(CHECKS))}, got {exercise!r}")
+            f"exercise must be one of {', '.join(sorted(CHECKS))}, got {show(exercise)}")
     c = CHECKS[exercise]
     if probes is not None:
         c = replace(c, probes=tuple(probes))
@@ -342,7 +353,15 @@ def verdict(exercise, answer, probes=None):
         ok, hint = verdict(c, answer)
     except NotImplementedError:
         ok, hint = False, NOT_DONE
+    except Exception:               # an answer nobody planned for: a hint, never a traceback
+        ok, hint = False, _unreadable_hint(answer)
     return ok, ("correct" if ok else hint)
+
+
+def _unreadable_hint(answer):
+    """The hint for an answer the check could not read (a recursive list, a hostile object)."""
+    return (_type_hint(answer) or f"could not read your answer (a {type(answer).__name__}) as "
+            "the number or numbers asked for: assign plain floats (or a list or array of them)")
 
 
 def check(exercise, answer):
