@@ -45,8 +45,9 @@ class Optimum:
         model); equal to theta when gamma = 0.
     speed : float
         Launch speed at the optimum (1 unless gamma > 0, Eq. 18).
-    slope : float
-        dL/dpsi at the returned angle (0 up to rounding at a stationary point).
+    slope : float or None
+        dL/dpsi at the returned angle (0 up to rounding at a stationary point); None
+        where it is undefined (an edge whose flight only touches zeta at its apex).
     gamma, zeta : float
         The run-up speed ratio and landing height used.
     method : Method
@@ -178,6 +179,15 @@ def optimum_at(prob, p, method):
     theta = p if prob.gamma == 0.0 else math.atan2(w0.imag, w0.real)
     return Optimum(theta=theta, theta_deg=math.degrees(theta), range=float(res.x),
                    flight_time=float(res.T), psi=p, psi_deg=math.degrees(p),
-                   speed=abs(w0), slope=float(res.slope) if res.v else math.nan,
+                   speed=abs(w0), slope=_reported_slope(res, method),
                    gamma=prob.gamma, zeta=prob.zeta, method=method,
                    evaluations=prob.evaluations, model=prob.model)
+
+
+def _reported_slope(res, method):
+    """dL/dp of the reported flight; a flight that only touches zeta at its apex (v = 0,
+    e.g. the vacuum optimum just below zeta = 1/2) has dL/dp = 0 at a stationary point or
+    closed form and none at an edge or boundary."""
+    if res.v:
+        return float(res.slope)
+    return 0.0 if method in (Method.CLOSED_FORM, Method.STATIONARY) else None

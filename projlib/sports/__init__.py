@@ -477,13 +477,13 @@ def make_model(model, d):
     return MODELS[_check_model(model)](d)
 
 
-def _check_model(model):
+def _check_model(model, name="model"):
     """A model name of :data:`MODELS` or a callable."""
     if callable(model):
         return model
     if isinstance(model, str) and model in MODELS:
         return model
-    raise ParameterError(f"model must be one of {list(MODELS)} or a callable, got {show(model)}")
+    raise ParameterError(f"{name} must be one of {list(MODELS)} or a callable, got {show(model)}")
 
 
 def _model_name(model):
@@ -707,7 +707,7 @@ def compare_measured(measured, drag_coefficients=None, models=("vacuum", "linear
         raise ParameterError(f"models must be a list or tuple of names of {list(MODELS)} (or "
                              f"callables), got {show(models)}")
     for name in models:
-        _check_model(name)
+        _check_model(name, "models")
     air = Air(altitude=m.altitude)
     kw = {"air": air, "spin": m.spin_rpm, "release_height": m.release_height,
           "landing_height": m.landing_height}
@@ -788,7 +788,8 @@ def _rows(obj):
             r = {f.name: getattr(r, f.name) for f in fields(r) if f.name != "dimensionless"}
             r.update(eps_d=d.eps_d, eps_l=d.eps_l, zeta=d.zeta, gamma=d.gamma)
         if not isinstance(r, dict):
-            raise ParameterError(f"expected an SIFlight, an SIOptimum or dicts, got {show(r)}")
+            raise ParameterError(f"obj must be an SIFlight, an SIOptimum or a list of them or of "
+                                 f"dicts, got a row {show(r)}")
         out.append(r)
     return out
 
