@@ -3,7 +3,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import assume, given
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
@@ -255,3 +255,42 @@ def test_no_landing_errors_are_public_and_keep_their_parents():
     with pytest.raises(ZetaAboveApexError) as info:
         pl.flight_range(pl.QuadraticAero(0.5, 0.2), 0.3, zeta=0.2)
     assert 0.0 < info.value.apex_y < 0.2
+
+
+# ------------------------------------------------------------------ the apex (issue 24)
+def _reference_apex(model, theta):
+    """(x, y) of the first v = 0: solve_ivp DOP853 at rtol 1e-13 with an event (independent)."""
+    def f(t, s):
+        ax, ay = model.acceleration(s[2], s[3])
+        return [s[2], s[3], ax, ay - 1.0]
+
+    def top(t, s):
+        return s[3]
+    top.direction, top.terminal = -1, True
+    r = solve_ivp(f, (0.0, 50.0), [0.0, 0.0, math.cos(theta), math.sin(theta)],
+                  method="DOP853", rtol=1e-13, atol=1e-16, events=top)
+    return r.y_events[0][0][0], r.y_events[0][0][1]
+
+
+@pytest.mark.parametrize("model, theta, apex", [
+    (pl.QuadraticAero(1.7440612317939044, -0.1415803639978459), 0.015458122749692946,
+     1.0323678e-4),
+    (pl.QuadraticAero(1.7440612317939044, -0.1415803639978459), 0.02, 1.7212831e-4),
+])
+def test_the_apex_of_a_shallow_flight_with_downforce_is_the_turning_point(model, theta, apex):
+    tr = pl.trajectory(model, theta, 0.0)
+    rx, ry = _reference_apex(model, theta)
+    assert tr.apex_y == pytest.approx(apex, rel=1e-7)
+    assert tr.apex_y == pytest.approx(ry, rel=1e-12)
+    assert tr.apex_x == pytest.approx(rx, rel=1e-12)
+
+
+@settings(max_examples=30, derandomize=True, deadline=None, database=None)
+@given(st.floats(0.2, 3.0), st.floats(-2.0, 0.8), st.floats(0.005, 0.3),
+       st.sampled_from([2, 11, 201]))
+def test_the_apex_agrees_with_an_independent_integration(eps_d, eps_l, theta, n):
+    model = pl.QuadraticAero(eps_d, eps_l)
+    tr = pl.trajectory(model, theta, 0.0, n=n)
+    rx, ry = _reference_apex(model, theta)
+    assert tr.apex_y == pytest.approx(ry, rel=1e-12)
+    assert tr.apex_x == pytest.approx(rx, rel=1e-12)

@@ -27,7 +27,7 @@ from .landing import LEVEL_FLIGHT, REPEATS, Landing, Status, never
 from .limits import ATOL, MAX_FLIGHT_STEPS, RTOL, touch_tolerance
 from .variational import raise_recorded, state_rhs
 
-__all__ = ["land_ode", "samples", "QuadraticFlight"]
+__all__ = ["land_ode", "samples", "apex_between", "QuadraticFlight"]
 
 
 def checked_integrate(solver, t):
@@ -400,3 +400,13 @@ def samples(model, w0, t):
     for k in range(1, len(t)):
         out[:, k] = checked_integrate(solver, float(t[k]))
     return tuple(np.array(row) for row in out)
+
+
+def apex_between(model, w0, t_a, s_a, t_b, s_b):
+    """(x, y) of the turning point v = 0 between two states of an integrated flight
+    (v > 0 at t_a, v <= 0 at t_b): the root of v located by safeguarded Newton on
+    DOP853 re-integrations from (t_a, s_a) at RTOL, as the flight's own apexes are."""
+    rhs = state_rhs(model, 0, w0)
+    flight = QuadraticFlight(rhs, s_a, RTOL, ATOL)
+    _, s = flight.locate(t_a, list(s_a), t_b, list(s_b), 3, 0.0, lambda s: rhs(0.0, s)[3])
+    return s[0], s[1]

@@ -231,9 +231,24 @@ def trajectory(model, theta, zeta=0.0, *, speed=1.0, n=201):
         x, y, u, v = z.real, z.imag, w.real, w.imag
     x[-1], y[-1], u[-1], v[-1] = info.x, zeta, info.u, info.v
     apex_x, apex_y = info.apex_x, info.apex_y
-    if not _fast_paths.closed_form(model) and y.max() > apex_y:   # refine a rough apex
-        k = int(np.argmax(y))
-        apex_x, apex_y = float(x[k]), float(y[k])
+    if exact is None:                   # the sampled apex, located on the integration
+        apex_x, apex_y = max(_sampled_apex(model, w0, t, (x, y, u, v)), (apex_x, apex_y),
+                             key=lambda p: p[1])
     return Trajectory(t=t, x=x, y=y, u=u, v=v, range=float(info.x), flight_time=float(info.T),
                       apex_x=float(apex_x), apex_y=float(apex_y), theta=theta,
                       zeta=zeta, speed=speed, model=model)
+
+
+def _sampled_apex(model, w0, t, states):
+    """(x, y) of the highest turning point v = 0 near the highest sample, located on the
+    integration (a landing step that also holds the apex gives only a rough one); the
+    highest sample itself when no turning point brackets it."""
+    x, y, u, v = states
+    k = int(np.argmax(y))
+    a = k if v[k] > 0.0 else k - 1                 # the step [a, a + 1] with v from > 0 to <= 0
+    if not (0 <= a < len(t) - 1 and v[a] > 0.0 >= v[a + 1]):
+        return float(x[k]), float(y[k])
+    s_a = [x[a], y[a], u[a], v[a]]
+    s_b = [x[a + 1], y[a + 1], u[a + 1], v[a + 1]]
+    ax, ay = _ode.apex_between(model, w0, float(t[a]), s_a, float(t[a + 1]), s_b)
+    return float(ax), float(ay)
