@@ -57,7 +57,7 @@ def _finite_float(text):
         raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
 
 
-_NUMBER_OPTIONS = ("--eps-d", "--eps-l", "--zeta", "--gamma")
+_NUMBER_OPTIONS = ("--eps-d", "--eps-l", "--zeta", "--gamma", "--altitude", "--dpi")
 
 
 def _join_number_values(argv):
@@ -86,6 +86,13 @@ def _join_number_values(argv):
         out.append(token)
         i += 1
     return out
+
+
+def _with_option(message):
+    """``eps_d must be ...`` -> ``--eps-d: eps_d must be ...``: the option to change."""
+    name = message.split(" ", 1)[0]
+    option = "--" + name.replace("_", "-")
+    return f"{option}: {message}" if option in _NUMBER_OPTIONS else message
 
 
 def build_parser():
@@ -232,8 +239,10 @@ def _cmd_optimum(args):
 
 def _cmd_presets(args):
     from . import sports
+    if args.csv is not None and not args.csv.strip():
+        _fail(f"--csv needs a file name to write the table to, got {args.csv!r}")
     rows = sports.preset_table(air=sports.Air(altitude=args.altitude))
-    if args.csv:
+    if args.csv is not None:
         sports.to_csv(rows, args.csv)
     if args.json:
         print(json.dumps(rows))
@@ -280,7 +289,7 @@ def main(argv=None):
     try:
         return _COMMANDS[args.command](args)
     except (ProjlibError, ValueError) as exc:
-        _fail(exc)
+        _fail(_with_option(str(exc)))
     except OSError as exc:
         _fail(f"{exc.strerror or exc}: {exc.filename}" if getattr(exc, "filename", None)
               else exc)

@@ -105,7 +105,8 @@ def test_bad_values_give_one_line_and_exit_code_2(capsys, args):
 def test_bad_value_exits_2_from_the_shell_too():
     out = run("optimum", "--eps-d", "-1")
     assert out.returncode == 2
-    assert out.stderr.strip() == "projlib: error: eps_d must be in [0, 1000], got -1.0"
+    assert out.stderr.strip() == \
+        "projlib: error: --eps-d: eps_d must be in [0, 1000], got -1.0"
 
 
 def test_figures_writes_png_and_svg(tmp_path):
@@ -122,3 +123,26 @@ def test_presets_says_they_come_with_the_si_layer(capsys):
         assert text.strip() == "no presets yet: they come with the SI layer (projlib.sports)"
     else:
         assert text.strip()
+
+
+# ------------------------------------------------------------------ issue 24: the edges
+@pytest.mark.parametrize("argv, says", [
+    (["presets", "--altitude", "-1e9"], ["--altitude", "[-500, 11000]", "-1000000000.0"]),
+    (["presets", "--altitude", "-1E9"], ["--altitude", "[-500, 11000]"]),
+    (["presets", "--altitude", "nan"], ["--altitude", "finite"]),
+    (["presets", "--csv", ""], ["--csv", "file name"]),
+    (["presets", "--csv", "/proc/version"], ["/proc/version"]),
+    (["presets", "--csv", "/nonexistent-dir/t.csv"], ["/nonexistent-dir/t.csv"]),
+    (["optimum", "--eps-d", "-1e-3"], ["--eps-d", "eps_d", "-0.001"]),
+    (["optimum", "--zeta", "0.7"], ["--zeta", "0.7"]),
+])
+def test_every_failure_is_one_line_naming_what_to_change(capsys, argv, says):
+    if argv[-1] == "/proc/version" and not os.path.exists("/proc/version"):
+        pytest.skip("no /proc/version")
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("projlib: error: ") and err.count("\n") == 1, err
+    for text in says:
+        assert text in err, (text, err)

@@ -818,8 +818,8 @@ def _write(path, text, newline=None):
         with open(path, "w", encoding="utf-8", newline=newline) as fh:
             fh.write(text)
     except OSError as exc:                  # e.g. EIO on close: no file name of its own
-        raise OSError(exc.errno, f"cannot write {os.fspath(path)!r}: "
-                      f"{exc.strerror or exc}", os.fspath(path)) from None
+        raise OSError(exc.errno, f"cannot write the file ({exc.strerror or exc})",
+                      os.fspath(path)) from None
 
 
 def _cell(v):
