@@ -47,6 +47,7 @@ class Landing:
     reason: str = ""        # why a flight never lands, for the error message
     zeta: float = 0.0
     steps: int = 0          # integration steps taken (the work done), 0 if exact
+    stiff: bool = False     # integrated by LSODA after DOP853 met stiffness
 
     @property
     def lands(self):

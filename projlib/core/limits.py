@@ -5,7 +5,7 @@ One constant per limit, so that every entry point agrees.
 import numpy as np
 
 __all__ = ["MAX_COEFFICIENT", "MAX_DOWNFORCE", "ZETA_MIN", "ZETA_MAX", "SPEED_MAX", "SPEED_MIN", "GAMMA_MAX", "EQ20_GAMMA_MIN",
-           "MAX_TURNS", "MAX_FLIGHT_STEPS", "MAX_SEARCH_STEPS", "MAX_CURVE_STEPS",
+           "MAX_TURNS", "MAX_FLIGHT_STEPS", "MAX_SEARCH_STEPS", "MAX_STIFF_SEARCH_STEPS", "MAX_CURVE_STEPS",
            "RTOL", "ATOL", "SEARCH_RTOL", "ROOT_XTOL", "ROOT_RTOL", "TOUCH_TOL_EXACT",
            "TOUCH_TOL_INTEGRATED", "touch_tolerance"]
 
@@ -42,6 +42,11 @@ MAX_FLIGHT_STEPS = 16000
 #: Integration steps one optimum search may spend over all its flights before
 #: it gives up (SearchBudgetError): half of one flight's budget.
 MAX_SEARCH_STEPS = 8000
+#: The same for a search whose flights are stiff (strong air and a deep landing: a long
+#: glide at terminal speed, integrated by LSODA in ~1000 steps a flight where DOP853 would
+#: need 100000): some 80 flights, 2-3 s of work (measured: the global scan of
+#: QuadraticAero(1000, 1000) at zeta = -1000, gamma = 1000 takes 66 flights, 1.5 s).
+MAX_STIFF_SEARCH_STEPS = 80000
 #: Integration steps one range curve may spend over all its angles; past it the
 #: remaining angles are given up (NaN, as a flight given up): a few seconds of work.
 #: The lessons' curves take at most ~30000 (QuadraticAero(0.05, 1.5), zeta = -0.5).

@@ -27,7 +27,20 @@ from .landing import LEVEL_FLIGHT, REPEATS, Landing, Status, never
 from .limits import ATOL, MAX_FLIGHT_STEPS, RTOL, touch_tolerance
 from .variational import raise_recorded, state_rhs
 
-__all__ = ["land_ode", "samples", "apex_between", "QuadraticFlight"]
+__all__ = ["land_ode", "samples", "apex_between", "QuadraticFlight", "StiffError"]
+
+
+class StiffError(ConvergenceError):
+    """DOP853 reported stiffness (its code -4, or a step budget spent on a flight without
+    loops): the flight is retried with LSODA."""
+
+
+#: DOP853's return code for "problem is probably stiff"
+_DOP853_STIFF = -4
+#: A flight whose step budget is spent with fewer turning points than one per this
+#: many steps is stiff (a loop takes ~40 steps; a long glide at terminal speed
+#: takes DOP853 100000 steps without one), and is retried by LSODA.
+STIFF_STEPS_PER_TURN = 1000
 
 
 def checked_integrate(solver, t):
@@ -42,7 +55,8 @@ def checked_integrate(solver, t):
     raise_recorded(solver.f)            # a user model returned a bad value
     if not solver.successful():
         said = "; ".join(str(w.message) for w in caught) or "no message"
-        raise ConvergenceError(
+        kind = StiffError if solver.get_return_code() == _DOP853_STIFF else ConvergenceError
+        raise kind(
             f"the integration failed (DOP853 code {solver.get_return_code()}: {said})")
     for w in caught:                     # anything else is passed on unchanged
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
@@ -61,6 +75,8 @@ class QuadraticFlight:
 
     #: First step of the re-integrations of :meth:`state_at` (0: DOP853's own guess).
     aux_first_step = 0.0
+    #: An explicit method: a step budget spent on few turning points means stiffness.
+    explicit = True
 
     def _solver(self, first_step=0.0):
         r = ode(self.rhs)
@@ -180,6 +196,7 @@ class _Follower:
         self.top_y = 0.0                           # height of the last apex
         self.dips = 0
         self.steps = 0
+        self.turns = 0                             # turning points (v = 0) passed
 
     def rate_y(self, s):
         return s[3]
@@ -215,6 +232,8 @@ class _Follower:
             return "budget"
         v_a, v_b = prev[1][3], s[3]
         g_a, g_b = prev[1][1] - self.zeta, s[1] - self.zeta
+        if (v_a > 0.0) != (v_b > 0.0):
+            self.turns += 1
         if g_a > 0.0 >= g_b:
             return "turn"
         if ((v_a > 0.0 >= v_b) or (v_a < 0.0 <= v_b)) and not self._passes(
@@ -231,6 +250,10 @@ class _Follower:
         zeta, apex = self.zeta, self.apex
         if why is None:
             return never(zeta, apex, f" within the time limit t = {self.t_end!r}")
+        if why == "budget" and self.steps > STIFF_STEPS_PER_TURN * (self.turns + 1) \
+                and getattr(self.flight, "explicit", False):
+            raise StiffError(f"{self.steps} DOP853 steps over {self.turns} turning points: "
+                             "the step is held down by stiffness, not by loops")
         if why == "budget":
             return never(zeta, apex, f"gave up after following {self.max_steps} integration "
                          f"steps ({self.dips} loops) of the flight without it coming down to "
@@ -380,9 +403,44 @@ def land_ode(model, w0, zeta, dw0=None, rtol=None, max_steps=None):
         return _landing(Status.LANDED, 0.0, s0, (0.0, 0.0, 0.0), 0, zeta)  # falls at once
     periodic = model.conservative if model.lift > 0.0 else None
     max_steps = MAX_FLIGHT_STEPS if max_steps is None else max_steps
-    res = land(flight, zeta, model.time_bound(zeta), max_steps, periodic,
-               touch_tolerance(zeta, exact=False), model.energy_decays)
+    args = (zeta, model.time_bound(zeta), max_steps, periodic,
+            touch_tolerance(zeta, exact=False), model.energy_decays)
+    key = _stiff_key(model, zeta)
+    if key is None or key not in _STIFF_SEEN:
+        try:
+            return land(flight, *args)
+        except StiffError:          # strong air, a long glide: the same events, by LSODA
+            _remember_stiff(key)
+    res = land(_stiff_flight(rhs, s0, rtol, ATOL * rtol / RTOL), *args)
+    res.stiff = True
     return res
+
+
+#: (model, zeta) whose flights DOP853 found stiff: their next flights (the other launch
+#: angles of a search) start with LSODA rather than spend DOP853's budget again
+_STIFF_SEEN = {}
+_STIFF_SEEN_MAX = 64
+
+
+def _stiff_key(model, zeta):
+    try:
+        key = (model, zeta)
+        hash(key)
+    except TypeError:                   # a user's model that is not hashable
+        return None
+    return key
+
+
+def _remember_stiff(key):
+    if key is not None:
+        if len(_STIFF_SEEN) >= _STIFF_SEEN_MAX:
+            _STIFF_SEEN.pop(next(iter(_STIFF_SEEN)))
+        _STIFF_SEEN[key] = True
+
+
+def _stiff_flight(rhs, s0, rtol, atol):
+    from .stiff import StiffFlight  # stiff.py builds on this module's QuadraticFlight
+    return StiffFlight(rhs, s0, rtol, atol)
 
 
 def samples(model, w0, t):
@@ -391,14 +449,20 @@ def samples(model, w0, t):
         return tuple(np.full(len(t), c) for c in (0.0, 0.0, w0.real, w0.imag))
     # the compiled DOP853 stopped exactly at each sample: as accurate as the
     # landing, and several times faster than solve_ivp's Python stepping
-    solver = ode(state_rhs(model, 0, w0))
+    rhs = state_rhs(model, 0, w0)
+    solver = ode(rhs)
     solver.set_integrator("dop853", rtol=RTOL, atol=ATOL, nsteps=200000)
     s0 = [0.0, 0.0, w0.real, w0.imag]
     solver.set_initial_value(s0, 0.0)
     out = np.empty((4, len(t)))
     out[:, 0] = s0
-    for k in range(1, len(t)):
-        out[:, k] = checked_integrate(solver, float(t[k]))
+    try:
+        for k in range(1, len(t)):
+            out[:, k] = checked_integrate(solver, float(t[k]))
+    except StiffError:
+        stiff = _stiff_flight(rhs, s0, RTOL, ATOL)
+        for k in range(1, len(t)):
+            out[:, k] = stiff.state_at(float(t[k - 1]), out[:, k - 1].tolist(), float(t[k]))
     return tuple(np.array(row) for row in out)
 
 
@@ -407,6 +471,9 @@ def apex_between(model, w0, t_a, s_a, t_b, s_b):
     (v > 0 at t_a, v <= 0 at t_b): the root of v located by safeguarded Newton on
     DOP853 re-integrations from (t_a, s_a) at RTOL, as the flight's own apexes are."""
     rhs = state_rhs(model, 0, w0)
-    flight = QuadraticFlight(rhs, s_a, RTOL, ATOL)
-    _, s = flight.locate(t_a, list(s_a), t_b, list(s_b), 3, 0.0, lambda s: rhs(0.0, s)[3])
+    args = (t_a, list(s_a), t_b, list(s_b), 3, 0.0, lambda s: rhs(0.0, s)[3])
+    try:
+        _, s = QuadraticFlight(rhs, s_a, RTOL, ATOL).locate(*args)
+    except StiffError:
+        _, s = _stiff_flight(rhs, s_a, RTOL, ATOL).locate(*args)
     return s[0], s[1]

@@ -13,6 +13,7 @@ from ..core.limits import (
     GAMMA_MAX,
     MAX_FLIGHT_STEPS,
     MAX_SEARCH_STEPS,
+    MAX_STIFF_SEARCH_STEPS,
     SEARCH_RTOL,
     ZETA_MAX,
     ZETA_MIN,
@@ -71,6 +72,7 @@ class Problem:
         self.model, self.zeta, self.gamma = model, zeta, gamma
         self.evaluations = 0
         self.steps = 0
+        self.stiff = False            # a flight needed LSODA: MAX_STIFF_SEARCH_STEPS
         self.loops = {}
         self.loop_limited = False
         self.infeasible_seen = False
@@ -95,12 +97,13 @@ class Problem:
             raise ConvergenceError(
                 f"the optimum-angle search gave up after {MAX_EVALUATIONS} flights")
         w0, dw0 = self.velocity(p)
-        budget = MAX_SEARCH_STEPS - self.steps
+        budget = (MAX_STIFF_SEARCH_STEPS if self.stiff else MAX_SEARCH_STEPS) - self.steps
         if budget <= 0:
             raise _budget_spent(self, p)
         res = land(self.model, w0, self.zeta, dw0, rtol=SEARCH_RTOL,
                     max_steps=min(MAX_FLIGHT_STEPS, budget))
         self.steps += res.steps
+        self.stiff = self.stiff or res.stiff
         if res.dips:
             self.loops[p] = res.dips
         if res.status is Status.LOOP_LIMIT and res.steps > budget:
