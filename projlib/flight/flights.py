@@ -231,7 +231,7 @@ def trajectory(model, theta, zeta=0.0, *, speed=1.0, n=201):
         x, y, u, v = z.real, z.imag, w.real, w.imag
     x[-1], y[-1], u[-1], v[-1] = info.x, zeta, info.u, info.v
     apex_x, apex_y = info.apex_x, info.apex_y
-    if exact is None:                   # the sampled apex, located on the integration
+    if exact is None and info.steps:    # integrated: the sampled apex, located on the integration
         apex_x, apex_y = max(_sampled_apex(model, w0, t, (x, y, u, v)), (apex_x, apex_y),
                              key=lambda p: p[1])
     return Trajectory(t=t, x=x, y=y, u=u, v=v, range=float(info.x), flight_time=float(info.T),
