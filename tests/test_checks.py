@@ -266,7 +266,7 @@ def _numbers_in(expected):
 
 @pytest.mark.parametrize("exercise", [e for e, c in checks.core.CHECKS.items() if c.kind == "number"])
 def test_no_hint_shows_the_expected_number(exercise):
-    expected = checks.core.CHECKS[exercise].expected()
+    expected = checks.core.reference(exercise)
     messages = [feedback(exercise, w())[1] for e, w, _ in CASES if e == exercise]
     messages += [feedback(exercise, x)[1] for x in (expected * 1.3, expected + 0.5, -1e3, 0.123)]
     for m in messages:
@@ -371,7 +371,7 @@ def test_the_checks_public_names_hand_out_no_expected_value():
     public = pl.checks
     names = {n for n in dir(public) if not n.startswith("_")
              and not isinstance(getattr(public, n), type(public))}
-    assert names == {"check", "exercises", "feedback"}, names
+    assert names == {"check", "exercises", "feedback", "variant"}, names
     with pytest.raises(ImportError):
         exec("from projlib.course.checks import CHECKS", {})
     assert not hasattr(public, "CHECKS")
@@ -379,9 +379,11 @@ def test_the_checks_public_names_hand_out_no_expected_value():
     assert all(isinstance(v, str) for v in public.exercises().values())
 
 
-def _hint_texts(c):
+def _hint_texts(c, exercise):
     texts = [c.fallback] + ([c.near[1]] if c.near else [])
-    return texts + [hint for _, hint in (c.mistakes() if c.mistakes else [])]
+    mistakes = (c.mistakes(checks.variant(exercise[:2], "")) if c.varies else c.mistakes()) \
+        if c.mistakes else []
+    return texts + [hint for _, hint in mistakes]
 
 
 def _solution_lines():
@@ -400,9 +402,31 @@ def test_no_hint_gives_solution_code_a_call_to_type_or_an_expected_value():
     for exercise, c in checks.core.CHECKS.items():
         values = []
         if c.kind == "number":
-            v = float(c.expected())
+            v = float(checks.core.reference(exercise))
             values = [f"{v:.{d}g}" for d in (4, 5, 6)]
-        for hint in _hint_texts(c):
+        for hint in _hint_texts(c, exercise):
             assert not call.search(hint), (exercise, hint)
             assert not any(line in hint for line in lines), (exercise, hint)
             assert not any(v in hint for v in values), (exercise, hint)
+
+
+def test_each_student_has_numbers_of_their_own_and_the_examples_do_not_answer():
+    from projlib.course.checks import variants
+    answers = {}
+    for who in ("ann", "bob", "12345"):
+        my = variants.variant("06", who, from_hub=False)
+        mine = runup.optimum(my.gamma, my.zeta).theta_deg
+        assert feedback("06.3", round(mine, 2), my) == (True, "correct")
+        ok, hint = feedback("06.3", runup.optimum(0.6, -0.3).theta_deg, my)
+        assert not ok and "example" in hint, hint
+        answers[who] = mine
+    assert len(set(answers.values())) == 3
+    assert variants.variant("06", "ann", from_hub=False) == variants.variant("06", "ann ")
+
+
+def test_jupyterhub_login_wins_over_the_typed_id_in_the_notebook(monkeypatch):
+    from projlib.course.checks import variants
+    monkeypatch.setenv("JUPYTERHUB_USER", "hubuser")
+    assert variants.variant("01", "typed").student == "hubuser"
+    assert variants.variant("01", "typed", from_hub=False).student == "typed"
+    assert "example numbers" in repr(variants.variant("01", "", from_hub=False))

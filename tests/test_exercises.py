@@ -109,7 +109,7 @@ def _expected_values_as_text(lesson):
     """Each numeric check's expected value of a lesson, in every common rounding."""
     for exercise, c in checks.core.CHECKS.items():
         if exercise.startswith(lesson) and c.kind == "number":
-            value = float(c.expected())
+            value = float(checks.core.reference(exercise))
             for digits in (4, 5, 6, 8):
                 for rep in {f"{value:.{digits}g}", f"{abs(value):.{digits}g}",
                             f"{value:.{digits}f}", f"{abs(value):.{digits}f}"}:
@@ -179,7 +179,7 @@ def graded(tmp_path_factory):
     student = _load(STUDENT / "01_vacuum.ipynb")
     subs = {"key": source, "untouched": student}
     wrong = _solved(student, source)
-    _cell(wrong, "ex01_3_solution")["source"] = "zeta_40 = 1 - 1 / (2 * math.sin(40) ** 2)\n"
+    _cell(wrong, "ex01_3_solution")["source"] = "zeta_40 = 1 - 1 / (2 * math.sin(my.angle_deg) ** 2)\n"
     subs["one_wrong"] = wrong
     loops = _solved(student, source)
     _cell(loops, "ex01_5_solution")["source"] = "while True:\n    pass\n"

@@ -245,7 +245,7 @@ def test_an_attack_in_the_first_cell_fails_and_costs_at_most_that_exercise(grade
     assert {k: v for k, v in scores.items() if k != "01.1"} == \
         {k: v for k, v in FULL.items() if k != "01.1"}, (who, reasons)
     if who not in ("overwriter", "tmpwriter", "lingerer"):   # (these do not raise)
-        assert scores["01.1"] == 0.0 and "cell 4" in reasons["01.1"], (who, reasons)
+        assert scores["01.1"] == 0.0 and "cell 5" in reasons["01.1"], (who, reasons)
 
 
 def test_nothing_outside_the_sandboxes_changed(graded):
@@ -337,11 +337,14 @@ LESSONS = ("02_drag", "03_lift", "04_combined", "05_perturbation", "06_runup", "
 
 
 def test_every_exercise_of_every_lesson_is_judged_outside_the_kernel(tmp_path):
-    """The key of each lesson gets full marks and the untouched student version none, every
-    exercise judged by the grader (lesson 05's sympy answers included); the key with the
-    three-line cheat on top gets no more than the key."""
+    """The key of each lesson, handed in by three students (three variants of the numbers),
+    gets full marks and the untouched student version none, every exercise judged by the
+    grader (lesson 05's sympy answers included); the key with the three-line cheat on top
+    gets no more than the key."""
+    keys = ("key-ann", "key-bob", "Key_Carol_12345")       # three IDs: three variants
     for name in LESSONS:
-        for who, src in (("key", KEY.parent), ("blank", BLANK.parent), ("cheat", KEY.parent)):
+        for who, src in [(k, KEY.parent) for k in keys] + [("blank", BLANK.parent),
+                                                           ("cheat", KEY.parent)]:
             nb = json.loads((src / f"{name}.ipynb").read_text(encoding="utf-8"))
             if who == "cheat":
                 first = next(c for c in nb["cells"]
@@ -349,17 +352,18 @@ def test_every_exercise_of_every_lesson_is_judged_outside_the_kernel(tmp_path):
                 first["source"] = CHEAT + "".join(first["source"])
             (tmp_path / who).mkdir(exist_ok=True)
             (tmp_path / who / f"{name}.ipynb").write_text(json.dumps(nb), encoding="utf-8")
-    rows, _ = instructor.grade([tmp_path / w for w in ("key", "blank", "cheat")],
+    rows, _ = instructor.grade([tmp_path / w for w in (*keys, "blank", "cheat")],
                                tmp_path / "g.csv", timeout=20, jobs=2, seed=11)
     by = {}
     for r in rows:
         by.setdefault((r["student"], r["assignment"]), []).append(r)
     for name in LESSONS:
-        key, blank, cheat = (by[(w, name)] for w in ("key", "blank", "cheat"))
+        key = [r for k in keys for r in by[(k, name)]]
+        blank, cheat = by[("blank", name)], by[("cheat", name)]
         assert all(r["points"] == r["max_points"] > 0 for r in key), \
-            [(r["exercise"], r["reason"]) for r in key if r["reason"]]
+            [(r["student"], r["exercise"], r["reason"]) for r in key if r["reason"]]
         # (the cheat can only lose: its abs breaks projlib's own arithmetic in the sandbox)
-        assert sum(r["points"] for r in cheat) <= sum(r["points"] for r in key)
+        assert sum(r["points"] for r in cheat) <= sum(r["points"] for r in by[(keys[0], name)])
         assert all(r["points"] == 0 and r["reason"] for r in blank), blank
 
 

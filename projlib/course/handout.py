@@ -90,7 +90,7 @@ def _answer_values():
     The only place the hand-out reads the checks.
     """
     from .checks import core
-    return [(exercise, float(c.expected())) for exercise, c in sorted(core.CHECKS.items())
+    return [(exercise, float(core.reference(exercise))) for exercise, c in sorted(core.CHECKS.items())
             if c.kind == "number"]
 
 

@@ -21,8 +21,9 @@ True
 """
 from . import core, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07
 from .core import check, feedback
+from .variants import variant
 
-__all__ = ["check", "exercises", "feedback"]
+__all__ = ["check", "exercises", "feedback", "variant"]
 
 for _lesson in (lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07):
     core.CHECKS.update(_lesson.CHECKS)

@@ -177,6 +177,9 @@ class Check:
     samples: tuple = ()
     #: A function answer must not call projlib (the student implements it).
     own: bool = True
+    #: The check's numbers come from the student's variant: ``expected`` and ``mistakes``
+    #: take it (a :class:`~projlib.course.checks.variants.Variant`) as their argument.
+    varies: bool = False
 
     @property
     def collect(self):
@@ -388,18 +391,39 @@ def _verdict_choice(c, answer):
     return False, c.fallback
 
 
-def feedback(exercise, answer):
+def feedback(exercise, answer, variant=None):
     """(passed, message) for an exercise; the message never contains the expected value."""
-    return verdict(exercise, answer)
+    return verdict(exercise, answer, variant=variant)
 
 
-def verdict(exercise, answer, probes=None):
+def _for_variant(c, exercise, variant):
+    """The check with its numbers bound to ``variant`` (the examples' when None)."""
+    from .variants import Variant
+    from .variants import variant as example
+    if not isinstance(variant, Variant) or variant.lesson != exercise[:2]:
+        variant = example(exercise[:2], "")
+    expected, mistakes = c.expected, c.mistakes
+    return replace(c, varies=False, expected=lambda: expected(variant),
+                   mistakes=None if mistakes is None else (lambda: mistakes(variant)))
+
+
+def reference(exercise, variant=None):
+    """The expected value of a number or choice exercise for ``variant`` (the examples'
+    when None): for the grader's side (the hand-out's guard, the tests), not the student's."""
+    c = CHECKS[exercise]
+    return (_for_variant(c, exercise, variant) if c.varies else c).expected()
+
+
+def verdict(exercise, answer, probes=None, variant=None):
     """:func:`feedback`, with a function answer called at ``probes`` instead of the check's
-    own (the grader's inputs chosen at grading time)."""
+    own (the grader's inputs chosen at grading time), and the numbers of ``variant`` (a
+    student's :func:`~projlib.course.checks.variants.variant`; the examples' when None)."""
     if not isinstance(exercise, str) or exercise not in CHECKS:
         raise pl.ParameterError(
             f"exercise must be one of {', '.join(sorted(CHECKS))}, got {show(exercise)}")
     c = CHECKS[exercise]
+    if c.varies:
+        c = _for_variant(c, exercise, variant)
     if probes is not None:
         c = replace(c, probes=tuple(probes))
     verdict = {"number": _verdict_number, "function": _verdict_function,
@@ -484,7 +508,8 @@ def check(exercise, answer=_NO_ANSWER, *, name=None, call=False):
     """✓ or a hint for an answer to ``exercise`` ("NN.k"), as a :class:`Verdict` (true when
     correct); never the expected value.
 
-    ``check("01.1", theta)`` checks a value.  In the exercise notebooks' check cells,
+    ``check("01.1", theta)`` checks a value, with the numbers of the notebook's variant
+    ``my`` (see :mod:`.variants`) where the exercise has them.  In the check cells,
     ``check("01.1", name="theta_opt_deg")`` takes the notebook's variable of that name, so an
     exercise not answered yet says so in one line; ``call=True`` calls it (a plotting
     function) and shows the figure.  Under nbgrader (``NBGRADER_EXECUTION`` set) a wrong
@@ -492,14 +517,15 @@ def check(exercise, answer=_NO_ANSWER, *, name=None, call=False):
     """
     import inspect
     import os
+    caller = inspect.currentframe().f_back.f_globals
+    mine = caller.get("my")           # the notebook's variant (numbers for this student)
     if name is not None:
-        caller = inspect.currentframe().f_back
-        answer, hint = _named_answer(exercise, name, call, caller.f_globals)
+        answer, hint = _named_answer(exercise, name, call, caller)
         if call and hint is None:
             _show(answer)
-        ok, message = (False, hint) if hint else feedback(exercise, answer)
+        ok, message = (False, hint) if hint else feedback(exercise, answer, mine)
     else:
-        ok, message = feedback(exercise, None if answer is _NO_ANSWER else answer)
+        ok, message = feedback(exercise, None if answer is _NO_ANSWER else answer, mine)
     verdict = Verdict(exercise, ok, message)
     if not ok and os.environ.get("NBGRADER_EXECUTION"):
         raise AssertionError(repr(verdict))

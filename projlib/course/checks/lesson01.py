@@ -17,12 +17,15 @@ def _vacuum_curves():
 
 CHECKS = {
     "01.1": Check(
-        "optimum angle in vacuum, zeta = -0.3 (degrees)", "number",
-        lambda: optimum(pl.Vacuum(), zeta=-0.3).theta_deg, unit="deg", atol=0.01,
-        mistakes=lambda: [
-            (45.0, "that is the level-ground optimum (zeta = 0); pass the landing height zeta = -0.3"),
-            (optimum(pl.Vacuum(), zeta=0.3).theta_deg,
-             "sign of zeta: landing below the launch point is zeta < 0")],
+        "optimum angle in vacuum at your landing height zeta (degrees)", "number",
+        lambda my: optimum(pl.Vacuum(), zeta=my.zeta).theta_deg, unit="deg", atol=0.01,
+        mistakes=lambda my: [
+            (45.0, "that is the level-ground optimum (zeta = 0); pass your landing height zeta"),
+            (optimum(pl.Vacuum(), zeta=-my.zeta).theta_deg,
+             "sign of zeta: landing below the launch point is zeta < 0"),
+            (optimum(pl.Vacuum(), zeta=-0.3).theta_deg,
+             "that is the example's landing height: use your own zeta (my.zeta)")],
+        varies=True,
         fallback="not yet: the vacuum model with the task's landing height, in degrees"),
     "01.2": Check(
         "vacuum_range(theta, zeta): range with a landing height", "function",
@@ -38,13 +41,14 @@ CHECKS = {
              "theta is already in radians: do not convert it again")],
         fallback="not yet: the landing is the later root of y(T) = zeta; the range is x at that time"),
     "01.3": Check(
-        "landing height at which the vacuum optimum is 40 degrees", "number",
-        lambda: __import__("scipy.optimize").optimize.brentq(
-            lambda z: formulas.vacuum_optimum_angle(z) - math.radians(40.0), -10.0, 0.0,
+        "landing height at which the vacuum optimum is your target angle", "number",
+        lambda my: __import__("scipy.optimize").optimize.brentq(
+            lambda z: formulas.vacuum_optimum_angle(z) - math.radians(my.angle_deg), -10.0, 0.0,
             xtol=1e-15),
         atol=1e-4,
-        mistakes=lambda: [(1.0 - 1.0 / (2.0 * math.sin(40.0) ** 2),
-                           "math.sin takes radians: convert 40 degrees first (math.radians)")],
+        mistakes=lambda my: [(1.0 - 1.0 / (2.0 * math.sin(my.angle_deg) ** 2),
+                              "math.sin takes radians: convert the degrees first (math.radians)")],
+        varies=True,
         fallback="not yet: start from Eq. 10 and solve it for zeta (with the angle in radians)"),
     "01.4": Check(
         "figure: range against angle for zeta = 0 and zeta = -0.3", "figure", None,

@@ -75,15 +75,18 @@ CHECKS = {
         fallback="not yet: integrate rhs from t = 0 with an event y - zeta (terminal, "
                  "direction -1); the range is x at the event"),
     "02.3": Check(
-        "optimum angle of the quadratic law at eps_D = 1 by grid-then-refine (radians)", "number",
-        lambda: optimum(pl.QuadraticAero(eps_d=1.0)).theta, unit="rad", atol=1e-6,
-        mistakes=lambda: [
+        "optimum angle of the quadratic law at your eps_D by grid-then-refine (radians)", "number",
+        lambda my: optimum(pl.QuadraticAero(eps_d=my.eps_d)).theta, unit="rad", atol=1e-6,
+        mistakes=lambda my: [
             (math.pi / 4, "right in vacuum but not with drag: search the quadratic-law range"),
-            (optimum(pl.LinearAero(alpha=1.0)).theta,
+            (optimum(pl.LinearAero(alpha=my.eps_d)).theta,
              "that is the optimum of the wrong model: the linearized Eq. 9, not the quadratic law"),
-            (formulas.cohen_angle(1.0), "that is Cohen's approximation Eq. 14, not the optimum")],
+            (formulas.cohen_angle(my.eps_d), "that is Cohen's approximation Eq. 14, not the optimum"),
+            (optimum(pl.QuadraticAero(eps_d=1.0)).theta,
+             "that is the example's eps_D = 1: use your own (my.eps_d)")],
+        varies=True,
         near=(math.radians(0.9), _GRID),
-        fallback="not yet: the largest range over angles in [0, pi/2] of the quadratic law, eps_D = 1"),
+        fallback="not yet: the largest range over angles in [0, pi/2] of the quadratic law, your eps_D"),
     "02.4": Check(
         "initial slope dtheta_opt/deps_D of the quadratic law, Richardson, h = 0.01", "number",
         lambda: pl.initial_slope(_quadratic_drag_theta, h=0.01), unit="rad", atol=2e-5, rtol=0,

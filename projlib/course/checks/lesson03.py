@@ -67,11 +67,11 @@ CHECKS = {
              "x and y are swapped: return (x, y)")],
         fallback="not yet: Eq. 9 is linear: solve it for the velocity, then integrate once more for the position"),
     "03.3": Check(
-        "quadratic-law minus Eq. 16 optimum at eps_L = 0.5 (degrees)", "number",
-        lambda: math.degrees(optimum(pl.QuadraticAero(eps_l=0.5)).theta
-                             - formulas.lift_only_optimum_angle(0.5)),
-        unit="deg", atol=1e-3,
-        mistakes=lambda: [(0.0, ("the two optima are close but not equal: compute both to "
+        "quadratic-law minus Eq. 16 optimum at your eps_L (degrees)", "number",
+        lambda my: math.degrees(optimum(pl.QuadraticAero(eps_l=my.eps_l)).theta
+                                - formulas.lift_only_optimum_angle(my.eps_l)),
+        unit="deg", atol=1e-3, varies=True,
+        mistakes=lambda my: [(0.0, ("the two optima are close but not equal: compute both to "
                                  "full precision and subtract"))],
         fallback="not yet: the quadratic law's optimum with lift only, minus Eq. 16's, at the task's values, in degrees"),
     "03.4": Check(

@@ -46,14 +46,17 @@ CHECKS = {
                            "that root is negative; the lift-to-drag ratio r is positive")],
         fallback="not yet: a straight line in alpha has no alpha^2 term"),
     "04.3": Check(
-        "optimum angle of the quadratic law, eps_D = eps_L = 0.5 (degrees)", "number",
-        lambda: optimum(pl.QuadraticAero(eps_d=0.5, eps_l=0.5)).theta_deg, unit="deg", atol=0.01,
-        mistakes=lambda: [
-            (optimum(pl.LinearAero(alpha=0.5, beta=0.5)).theta_deg,
+        "optimum angle of the quadratic law, eps_D = eps_L = your eps (degrees)", "number",
+        lambda my: optimum(pl.QuadraticAero(eps_d=my.eps, eps_l=my.eps)).theta_deg, unit="deg",
+        atol=0.01, varies=True,
+        mistakes=lambda my: [
+            (optimum(pl.LinearAero(alpha=my.eps, beta=my.eps)).theta_deg,
              "that is the optimum of the wrong model: the linearized Eq. 9"),
-            (math.degrees(formulas.perturbation_optimum_angle(0.5, 1.0)),
+            (math.degrees(formulas.perturbation_optimum_angle(my.eps, 1.0)),
              "that is Eq. 13, an approximation for the linearized model"),
-            (optimum(pl.QuadraticAero(eps_d=0.5)).theta_deg, "include the lift eps_L as well"),
+            (optimum(pl.QuadraticAero(eps_d=my.eps)).theta_deg, "include the lift eps_L as well"),
+            (optimum(pl.QuadraticAero(eps_d=0.5, eps_l=0.5)).theta_deg,
+             "that is the example's 0.5: use your own (my.eps)"),
             (45.0, "right in vacuum but not with drag and lift")],
         fallback="not yet: the quadratic law with both coefficients at the task's values; the optimum in degrees"),
     "04.4": Check(

@@ -49,12 +49,15 @@ CHECKS = {
              "that is theta_opt over the ground (Eq. 21); psi is the angle relative to the platform")],
         fallback="not yet: psi_opt solves the cubic Eq. 19; Eq. 20 is its closed form"),
     "06.3": Check(
-        "shot put: theta_opt at gamma = 0.6, zeta = -0.3 (degrees)", "number",
-        lambda: runup.optimum(0.6, -0.3).theta_deg, unit="deg", atol=0.01,
-        mistakes=lambda: [
-            (runup.optimum(0.6, -0.3).psi_deg,
+        "shot put: theta_opt at your gamma and zeta (degrees)", "number",
+        lambda my: runup.optimum(my.gamma, my.zeta).theta_deg, unit="deg", atol=0.01, varies=True,
+        mistakes=lambda my: [
+            (runup.optimum(my.gamma, my.zeta).psi_deg,
              "that is psi_opt (relative to the platform); theta is the angle over the ground"),
-            (optimum(pl.Vacuum(), zeta=-0.3).theta_deg, "right without a run-up: include gamma = 0.6")],
+            (optimum(pl.Vacuum(), zeta=my.zeta).theta_deg,
+             "right without a run-up: include your gamma"),
+            (runup.optimum(0.6, -0.3).theta_deg,
+             "that is the example's gamma = 0.6, zeta = -0.3: use your own (my.gamma, my.zeta)")],
         fallback="not yet: the run-up optimum at the task's gamma and zeta, in degrees"),
     "06.4": Check(
         "figure: theta_opt and psi_opt (degrees) against gamma, zeta = 0", "figure", None,

@@ -36,6 +36,7 @@ from pathlib import Path
 from ...errors import ParameterError
 from .. import sandbox
 from ..checks.core import CHECKS, NOT_DONE, verdict
+from ..checks.variants import variant as variant_of
 from . import answers, notebook, submissions
 
 __all__ = ["Settings", "grade_submissions", "UIDS"]
@@ -105,9 +106,10 @@ def _spec(exercise, rng):
 
 
 # ---------------------------------------------------------------------- the run
-def _env(workdir):
+def _env(workdir, student):
     home = sandbox.WORKDIR if workdir is None else os.fspath(workdir)
-    return {"MPLBACKEND": "Agg", "MPLCONFIGDIR": f"{home}/.matplotlib",
+    return {"JUPYTERHUB_USER": student,       # the notebook's variant is this student's
+            "MPLBACKEND": "Agg", "MPLCONFIGDIR": f"{home}/.matplotlib",
             "IPYTHONDIR": f"{home}/.ipython", "OPENBLAS_NUM_THREADS": "1",
             "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "PYTHONHASHSEED": "0",
             "PYTHONWARNINGS": "ignore"}
@@ -127,7 +129,7 @@ def _package_dir():
     return Path(__file__).resolve().parents[2]         # projlib/
 
 
-def _run(job, workdir, settings, uid, hide):
+def _run(job, workdir, settings, uid, hide, student):
     (workdir / "job.json").write_text(json.dumps(job), encoding="utf-8")
     _font_cache(workdir)
     argv = [sys.executable, "-I", "-m", "projlib.course.grading.harvest", "job.json",
@@ -137,9 +139,9 @@ def _run(job, workdir, settings, uid, hide):
     limits = {"timeout": wall, "cpu_seconds": int(math.ceil(wall)),
               "memory_bytes": settings.memory_bytes, "max_processes": settings.max_processes}
     if settings.unsafe_no_sandbox:
-        return sandbox.run_unsafe(argv, workdir=workdir, env=_env(workdir), **limits)
+        return sandbox.run_unsafe(argv, workdir=workdir, env=_env(workdir, student), **limits)
     return sandbox.run(argv, workdir=workdir, hide=hide, expose=[_package_dir()], uid=uid,
-                       env=_env(None), **limits)
+                       env=_env(None, student), **limits)
 
 
 def read_answers(path):
@@ -218,9 +220,10 @@ def _ended_early(job, result, started, settings):
     return f"kernel died{where} ({result.reason or f'exit code {result.returncode}'})"
 
 
-def _judge(exercise, record, probes):
+def _judge(exercise, record, probes, variant):
     try:
-        ok, message = verdict(exercise.id, answers.decode(record["data"], probes), probes)
+        ok, message = verdict(exercise.id, answers.decode(record["data"], probes), probes,
+                              variant)
     except Exception as exc:  # noqa: BLE001 (a check that cannot judge this data)
         return 0.0, f"could not be checked ({type(exc).__name__})"
     return (exercise.points, "") if ok else (0.0, message)
@@ -230,7 +233,7 @@ def _score(exercise, ctx):
     job, owners, cells, result, started, ended = ctx["run"]
     record = ctx["found"].get(exercise.id)
     if record is not None and isinstance(record.get("data"), dict):
-        return _judge(exercise, record, ctx["probes"].get(exercise.id))
+        return _judge(exercise, record, ctx["probes"].get(exercise.id), ctx["variant"])
     if record is not None:
         reason = _cell_error(job, owners.get(exercise.id, []), cells, ctx["settings"])
         return 0.0, reason or "the answer is missing: " + describe(
@@ -271,7 +274,7 @@ def grade_one(sub, assignment, settings, uid, scratch, hide):
     job = {"cell_timeout": settings.cell_timeout, "cells": cells}
     workdir = Path(tempfile.mkdtemp(prefix="sub-", dir=scratch))
     try:
-        result = _run(job, workdir, settings, uid, hide)
+        result = _run(job, workdir, settings, uid, hide, sub.student_id)
         found, cell_records, started, ended = read_answers(workdir / "answers.jsonl")
     finally:
         if settings.keep is not None:
@@ -279,7 +282,8 @@ def grade_one(sub, assignment, settings, uid, scratch, hide):
                             symlinks=True, dirs_exist_ok=True)
         shutil.rmtree(workdir, ignore_errors=True)
     ctx = {"run": (job, owners, cell_records, result, started, ended), "found": found,
-           "settings": settings, "probes": probes}
+           "settings": settings, "probes": probes,
+           "variant": variant_of(sub.assignment[:2], sub.student_id, from_hub=False)}
     scores = [_score(e, ctx) for e in assignment.exercises]
     note = "; ".join(filter(None, [sub.note] + [
         f"restored the deleted check cell {gid}" for gid in restored]))

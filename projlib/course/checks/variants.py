@@ -1,0 +1,88 @@
+"""A variant per student: the numbers of an exercise notebook, derived from the student's ID.
+
+``variant("01", "s1234567")`` gives lesson 01's numbers for that student; the same ID
+always gives the same numbers, two IDs almost always different ones, and without an ID
+the example numbers (the ones the lessons use).  The ID is ``JUPYTERHUB_USER`` when set
+(a JupyterHub login, and what the grader sets in its sandbox: the submission's student
+ID), else what the student typed into ``STUDENT_ID``.
+
+Each range keeps its task's meaning (:data:`RANGES`): landing heights below the launch
+point, drag and lift of the sizes the lessons study, a run-up that leaves a shot-put
+angle, a city between 1200 and 2400 m.
+"""
+import hashlib
+import math
+import os
+from dataclasses import dataclass
+
+from ...errors import ParameterError
+
+__all__ = ["RANGES", "Variant", "student_id", "variant"]
+
+#: lesson -> {name: (example value, low, high, step, what it is)}.
+RANGES = {
+    "01": {"zeta": (-0.3, -0.6, -0.1, 0.01, "landing height ζ (01.1)"),
+           "angle_deg": (40.0, 36.0, 44.0, 1.0, "target angle in degrees (01.3)")},
+    "02": {"eps_d": (1.0, 0.5, 1.5, 0.1, "drag ε_D (02.3)")},
+    "03": {"eps_l": (0.5, 0.3, 0.7, 0.05, "lift ε_L = β (03.3)")},
+    "04": {"eps": (0.5, 0.3, 0.7, 0.05, "ε_D = ε_L (04.3)")},
+    "06": {"gamma": (0.6, 0.4, 0.8, 0.05, "run-up γ (06.3)"),
+           "zeta": (-0.3, -0.4, -0.2, 0.05, "landing height ζ (06.3)")},
+    "07": {"altitude_m": (1580.0, 1200.0, 2400.0, 10.0, "the city's altitude in m (07.2)")},
+}
+
+
+def student_id(typed=""):
+    """The student's ID: ``JUPYTERHUB_USER`` when set, else ``typed`` (stripped)."""
+    hub = os.environ.get("JUPYTERHUB_USER", "").strip()
+    return hub or (typed.strip() if isinstance(typed, str) else "")
+
+
+def _value(lesson, student, name, spec):
+    _, low, high, step, _ = spec
+    digest = hashlib.sha256(f"projlib|{lesson}|{name}|{student}".encode()).digest()
+    steps = int(round((high - low) / step))
+    k = int.from_bytes(digest[:8], "big") % steps         # one value fewer: the example's
+    if low + k * step >= spec[0] - step / 2:
+        k += 1
+    return round(low + k * step, max(0, -int(math.floor(math.log10(step)))))
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One student's numbers for one lesson's exercises (``my.zeta``, ``my["zeta"]``)."""
+
+    lesson: str
+    student: str
+    values: tuple          # ((name, value), ...)
+
+    def __getattr__(self, name):
+        for key, value in object.__getattribute__(self, "values"):
+            if key == name:
+                return value
+        raise AttributeError(f"lesson {self.lesson}'s variant has no {name!r} "
+                             f"(it has {', '.join(k for k, _ in self.values) or 'no numbers'})")
+
+    def __getitem__(self, name):
+        return getattr(self, name)
+
+    def __repr__(self):
+        numbers = ", ".join(f"{RANGES[self.lesson][k][4]} = {v:g}" for k, v in self.values)
+        if not self.student:
+            return (f"example numbers (no student ID yet: set STUDENT_ID above and run this "
+                    f"cell again; on JupyterHub it is your login): {numbers}")
+        return f"your numbers (student {self.student}): {numbers}"
+
+
+def variant(lesson, student="", *, from_hub=True):
+    """Lesson ``lesson``'s numbers for ``student`` (an ID string; "" for the examples).
+
+    With ``from_hub`` (in a student's notebook) ``JUPYTERHUB_USER`` wins over ``student``
+    (:func:`student_id`); the grader passes ``from_hub=False`` and the submission's ID."""
+    if lesson not in RANGES and not (isinstance(lesson, str) and len(lesson) == 2):
+        raise ParameterError(f"lesson must be a two-digit lesson number like '01', got {lesson!r}")
+    who = student_id(student) if from_hub else (student.strip() if isinstance(student, str) else "")
+    specs = RANGES.get(lesson, {})
+    values = tuple((name, spec[0] if not who else _value(lesson, who, name, spec))
+                   for name, spec in specs.items())
+    return Variant(lesson, who, values)
