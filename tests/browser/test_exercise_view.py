@@ -1,0 +1,70 @@
+"""What a student sees in an exercise notebook: Run All on the released 02_drag shows one
+line per check ("not answered yet"), then a wrong answer typed in shows a hint; no check
+cell ever shows a traceback (screenshot ``exercise-02-wrong-answer.png``)."""
+import shutil
+import time
+
+import pytest
+
+from . import pages
+from .conftest import ROOT, TOKEN, Server, free_port, lab_argv
+
+pytestmark = pytest.mark.browser
+
+
+@pytest.fixture(scope="module")
+def exercise_lab(workdir, tmp_path_factory):
+    home, _ = workdir
+    folder = tmp_path_factory.mktemp("exercises")
+    shutil.copy(ROOT / "exercises" / "student" / "02_drag.ipynb", folder / "02_drag.ipynb")
+    port = free_port()
+    log = open(tmp_path_factory.mktemp("logs") / "exercise-lab.log", "w")
+    server = Server(lab_argv(port, folder), port, home, f"/api/status?token={TOKEN}", log)
+    yield server
+    server.shutdown_kernels(TOKEN)
+    server.stop()
+    log.close()
+
+
+def _check_outputs(page):
+    return page.evaluate(f"""() => [...document.querySelectorAll('{pages.NB} .jp-OutputArea-output')]
+        .map(o => o.textContent).filter(t => t.includes('02.'))""")
+
+
+def _answer_cell(page, text):
+    """The code cell whose source contains ``text`` (a locator)."""
+    return page.locator(f"{pages.NB} .jp-CodeCell").filter(has_text=text).first
+
+
+def test_a_students_checks_answer_in_one_line_and_a_wrong_answer_gets_a_hint(
+        exercise_lab, browser, screenshots):
+    page = browser.new_page()
+    page.set_viewport_size({"width": 1366, "height": 768})
+    try:
+        pages.open_notebook(page, exercise_lab.port, TOKEN, "02_drag")
+        pages.run_all(page)
+        shown = _check_outputs(page)
+        assert any("02.3: not answered yet" in t for t in shown), shown
+        # (the student's own unfinished cells raise NotImplementedError: nbgrader's marker)
+        assert not [t for t in shown if "Traceback" in t or "---->" in t], shown
+        # a wrong answer typed into 02.3's cell: the vacuum optimum, pi/4
+        cell = _answer_cell(page, "def grid_then_refine")
+        cell.locator(".cm-content").first.click()
+        page.keyboard.press("Control+a")
+        page.keyboard.type("theta_opt = math.pi / 4")
+        page.keyboard.press("Shift+Enter")       # run it; the check cell is selected next
+        page.keyboard.press("Shift+Enter")       # run the check
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and not any(
+                "✗ 02.3: right in vacuum" in t for t in _check_outputs(page)):
+            time.sleep(0.5)
+        pages.wait_idle(page)
+        check = page.locator(f"{pages.NB} .jp-OutputArea-output").filter(has_text="✗ 02.3").first
+        check.evaluate("e => e.scrollIntoView({block: 'center'})")
+        time.sleep(0.5)
+        page.screenshot(path=str(screenshots / "exercise-02-wrong-answer.png"))
+        shown = _check_outputs(page)
+        assert any("✗ 02.3: right in vacuum" in t for t in shown), shown
+        assert not [t for t in shown if "Traceback" in t or "---->" in t], shown
+    finally:
+        page.close()
