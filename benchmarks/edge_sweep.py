@@ -142,6 +142,7 @@ EXAMPLES = {
     "sports.flight": {"n": 11},
     "sports.preset_table": {"names": ["shot put (men)"]},
     "sports.make_model": {"model": "quadratic"},
+    "checks.variant": {"lesson": "01", "student": "ann"},
     "sports.to_csv": {"path": None},
     "sports.Projectile": {"name": "ball", "mass": 0.145, "diameter": 0.073,
                           "drag_coefficient": 0.35, "speed": 40.0, "angle_deg": 35.0},

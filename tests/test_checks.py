@@ -430,3 +430,12 @@ def test_jupyterhub_login_wins_over_the_typed_id_in_the_notebook(monkeypatch):
     assert variants.variant("01", "typed").student == "hubuser"
     assert variants.variant("01", "typed", from_hub=False).student == "typed"
     assert "example numbers" in repr(variants.variant("01", "", from_hub=False))
+
+
+def test_a_choice_answers_only_the_first_guess_in_a_kernel(monkeypatch):
+    monkeypatch.setattr(checks.core, "_CHOSEN", {})
+    first = check("02.5", "quadratic")
+    assert not first and "not this one" in repr(first)
+    second = check("02.5", "linear")                 # the other one: no verdict
+    assert not second and "not for guessing" in repr(second)
+    assert "not this one" in repr(check("02.5", "quadratic"))   # the same answer again

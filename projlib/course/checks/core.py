@@ -504,6 +504,25 @@ def _show(figure):
         plt.close(figure)
 
 
+#: choice exercise -> the first answer checked in this kernel (a choice is not for guessing)
+_CHOSEN = {}
+
+
+def _one_guess(exercise, answer, ok, message):
+    """A choice exercise answers ✓/✗ for the first answer checked in a kernel; a different
+    answer afterwards gets no verdict (the grader judges only the notebook's answer)."""
+    try:
+        key = repr(answer)[:100]
+    except Exception:  # noqa: BLE001 (an answer whose repr fails: not a guess worth keeping)
+        return ok, message
+    first = _CHOSEN.setdefault(exercise, key)
+    if first == key or message.startswith(("not answered", "not done", "answer with one of")):
+        return ok, message
+    return False, (f"you already checked another answer to {exercise} in this session: a choice "
+                   "is not for guessing, so this one is not checked. Compute the comparison the "
+                   "task asks for and trust it (restarting the kernel resets this)")
+
+
 def check(exercise, answer=_NO_ANSWER, *, name=None, call=False):
     """✓ or a hint for an answer to ``exercise`` ("NN.k"), as a :class:`Verdict` (true when
     correct); never the expected value.
@@ -526,6 +545,8 @@ def check(exercise, answer=_NO_ANSWER, *, name=None, call=False):
         ok, message = (False, hint) if hint else feedback(exercise, answer, mine)
     else:
         ok, message = feedback(exercise, None if answer is _NO_ANSWER else answer, mine)
+    if exercise in CHECKS and CHECKS[exercise].kind == "choice":
+        ok, message = _one_guess(exercise, answer, ok, message)
     verdict = Verdict(exercise, ok, message)
     if not ok and os.environ.get("NBGRADER_EXECUTION"):
         raise AssertionError(repr(verdict))

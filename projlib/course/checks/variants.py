@@ -15,6 +15,7 @@ import math
 import os
 from dataclasses import dataclass
 
+from ...core.validate import check_bool, check_choice, check_text
 from ...errors import ParameterError
 
 __all__ = ["RANGES", "Variant", "student_id", "variant"]
@@ -30,6 +31,10 @@ RANGES = {
            "zeta": (-0.3, -0.4, -0.2, 0.05, "landing height ζ (06.3)")},
     "07": {"altitude_m": (1580.0, 1200.0, 2400.0, 10.0, "the city's altitude in m (07.2)")},
 }
+
+
+#: The lessons with exercise notebooks (those without numbers to vary have none).
+LESSONS = ("01", "02", "03", "04", "05", "06", "07")
 
 
 def student_id(typed=""):
@@ -79,9 +84,11 @@ def variant(lesson, student="", *, from_hub=True):
 
     With ``from_hub`` (in a student's notebook) ``JUPYTERHUB_USER`` wins over ``student``
     (:func:`student_id`); the grader passes ``from_hub=False`` and the submission's ID."""
-    if lesson not in RANGES and not (isinstance(lesson, str) and len(lesson) == 2):
-        raise ParameterError(f"lesson must be a two-digit lesson number like '01', got {lesson!r}")
-    who = student_id(student) if from_hub else (student.strip() if isinstance(student, str) else "")
+    check_choice("lesson", lesson, LESSONS)
+    check_text("student", student)
+    if len(student) > 200:
+        raise ParameterError(f"student must be an ID of at most 200 characters, got {len(student)}")
+    who = student_id(student) if check_bool("from_hub", from_hub) else student.strip()
     specs = RANGES.get(lesson, {})
     values = tuple((name, spec[0] if not who else _value(lesson, who, name, spec))
                    for name, spec in specs.items())
