@@ -15,10 +15,11 @@ OVERRIDES := $(VENV)/share/jupyter/lab/settings/overrides.json
 ALLOW_ROOT := $(if $(filter 0,$(shell id -u)),--allow-root,)
 NB ?= 06_runup
 
-.PHONY: help install lab present test test-baseline lint notebooks figures bench clean distclean exercises release grade handout
+.PHONY: help install lab lab-instructor present test test-baseline lint notebooks figures bench clean distclean exercises release grade handout
 
 help:
-	@echo "make lab        open the course (notebooks/) in JupyterLab"
+	@echo "make lab        open the course (notebooks/) in JupyterLab, as a student (no nbgrader tools)"
+	@echo "make lab-instructor   the same with nbgrader's tools (menu, Validate, Create Assignment)"
 	@echo "make present NB=06_runup   serve one lesson as a Voila app (code hidden) on 127.0.0.1"
 	@echo "make test       run all tests: library, nbval on lessons and exercises, the browser suite"
 	@echo "make test-baseline   nbval on lessons and keys with numpy's baseline kernels (part of make test)"
@@ -50,9 +51,15 @@ $(OVERRIDES): jupyter/overrides.json | $(STAMP)
 install: $(STAMP) $(OVERRIDES)
 
 # Serves the whole repository (lessons link to exercises/ and docs/) and opens the course map first.
+# A student's JupyterLab: nbgrader's extensions off (jupyter/student/), whatever is installed.
 lab: install
-	$(BIN)/jupyter lab $(ALLOW_ROOT) --ServerApp.root_dir=. \
+	JUPYTER_CONFIG_PATH=jupyter/student $(BIN)/jupyter lab $(ALLOW_ROOT) --ServerApp.root_dir=. \
 		--LabApp.default_url=/lab/tree/notebooks/README.md
+
+# The instructor's: with nbgrader's menu, Validate button and Create Assignment panel.
+lab-instructor: install
+	$(BIN)/jupyter lab $(ALLOW_ROOT) --ServerApp.root_dir=. \
+		--LabApp.default_url=/lab/tree/exercises/README.md
 
 present: install
 	$(BIN)/voila --Voila.ip=127.0.0.1 --no-browser notebooks/$(NB).ipynb

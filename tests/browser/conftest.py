@@ -65,7 +65,8 @@ class Server:
         self.port, self.log = port, log
         settings = Path(home) / ".jupyter" / "lab" / "user-settings"
         env = dict(os.environ, HOME=str(home), MPLBACKEND="Agg", PYTHONUNBUFFERED="1",
-                   JUPYTERLAB_SETTINGS_DIR=str(settings))
+                   JUPYTERLAB_SETTINGS_DIR=str(settings),
+                   JUPYTER_CONFIG_PATH=str(ROOT / "jupyter" / "student"))   # as make lab
         for name in ("JUPYTER_CONFIG_DIR", "JUPYTER_DATA_DIR", "JUPYTER_RUNTIME_DIR"):
             env.pop(name, None)
         self.proc = subprocess.Popen(argv, env=env, stdout=log, stderr=subprocess.STDOUT,

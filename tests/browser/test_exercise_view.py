@@ -1,6 +1,7 @@
 """What a student sees in an exercise notebook: Run All on the released 02_drag shows one
 line per check ("not answered yet"), then a wrong answer typed in shows a hint; no check
 cell ever shows a traceback (screenshot ``exercise-02-wrong-answer.png``)."""
+import json
 import shutil
 import time
 
@@ -68,3 +69,38 @@ def test_a_students_checks_answer_in_one_line_and_a_wrong_answer_gets_a_hint(
         assert not [t for t in shown if "Traceback" in t or "---->" in t], shown
     finally:
         page.close()
+
+
+def _instructor_tools(page):
+    """What of nbgrader's JupyterLab tools the page shows."""
+    found = []
+    if page.locator(".lm-MenuBar-itemLabel:text-is('Nbgrader')").count():
+        found.append("the Nbgrader menu")
+    if page.locator(".jp-Toolbar .jp-ToolbarButtonComponent-label:text-is('Validate')").count():
+        found.append("the Validate button")
+    if page.locator(".lm-TabBar-tabLabel:text-is('Create Assignment')").count():
+        found.append("the Create Assignment panel")
+    return found
+
+
+def test_a_students_lab_has_no_instructor_tools_and_saving_keeps_the_metadata(
+        lab, workdir, browser, screenshots):
+    """The lab of ``make lab`` (JUPYTER_CONFIG_PATH=jupyter/student): no Nbgrader menu, no
+    Validate button, no Create Assignment panel; opening and saving a lesson keeps its
+    cells' metadata."""
+    _, nbdir = workdir
+    before = json.loads((nbdir / "01_vacuum.ipynb").read_text(encoding="utf-8"))
+    page = browser.new_page()
+    page.set_viewport_size({"width": 1366, "height": 768})
+    try:
+        pages.open_notebook(page, lab.port, TOKEN, "01_vacuum")
+        time.sleep(2.0)
+        page.screenshot(path=str(screenshots / "student-lab-01.png"))
+        assert _instructor_tools(page) == []
+        page.locator(pages.NB).first.click()
+        page.keyboard.press("Control+s")
+        time.sleep(2.0)
+    finally:
+        page.close()
+    after = json.loads((nbdir / "01_vacuum.ipynb").read_text(encoding="utf-8"))
+    assert [c["metadata"] for c in after["cells"]] == [c["metadata"] for c in before["cells"]]
