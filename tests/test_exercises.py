@@ -67,9 +67,13 @@ def test_source_cells_carry_nbgrader_metadata_and_points_match_the_table(name):
             points[exercise] = meta["points"]
         if "### BEGIN HIDDEN TESTS" in src:
             assert meta.get("grade"), "hidden tests belong in graded cells"
+        if cell["cell_type"] == "markdown" and meta.get("grade"):      # graded by hand
+            assert meta["solution"] and not meta["locked"] and meta["grade_id"].endswith("_why")
+            points[meta["grade_id"][2:-4].replace("_", ".") + " why"] = meta["points"]
     assert len(ids) == len(set(ids)), "grade_ids must be unique"
     assert len(points) >= 4, "at least four graded exercises per lesson"
-    table = dict(re.findall(r"^\| (\d\d\.\d) \| [^|]+ \| (\d+) \|$", _src(nb["cells"][0]), re.MULTILINE))
+    table = dict(re.findall(r"^\| (\d\d\.\d(?: why)?) \| [^|]+ \| (\d+) \|$", _src(nb["cells"][0]),
+                            re.MULTILINE))
     assert {k: int(v) for k, v in table.items()} == points
     total = re.search(r"\*\*total\*\* \| \| \*\*(\d+)\*\*", _src(nb["cells"][0])).group(1)
     assert int(total) == sum(points.values())
@@ -203,13 +207,15 @@ def graded(tmp_path_factory):
 
 
 def _points(rows, student):
-    return {r["exercise"]: r["points"] for r in rows if r["student"] == student}
+    """Points of the automatically graded exercises (the written answers wait for a person)."""
+    return {r["exercise"]: r["points"] for r in rows
+            if r["student"] == student and not r["exercise"].endswith(" why")}
 
 
 def _max():
     nb = _load(SOURCE / "01_vacuum.ipynb")
     return {_meta(c)["grade_id"][2:].replace("_", "."): float(_meta(c)["points"])
-            for c in nb["cells"] if _meta(c).get("grade")}
+            for c in nb["cells"] if _meta(c).get("grade") and c["cell_type"] == "code"}
 
 
 def test_grading_the_key_gives_full_marks(graded):
@@ -220,7 +226,7 @@ def test_grading_the_key_gives_full_marks(graded):
 def test_the_untouched_student_version_scores_zero_with_reasons(graded):
     rows, _ = graded
     mine = [r for r in rows if r["student"] == "untouched"]
-    assert sum(r["points"] for r in mine) == 0 and len(mine) == len(_max())
+    assert sum(r["points"] for r in mine) == 0 and len(mine) == len(_max()) + 2   # + 2 by hand
     assert all(r["reason"] for r in mine)
 
 
@@ -260,7 +266,7 @@ def test_the_csv_has_one_row_per_student_and_exercise(graded):
     with open(out, newline="", encoding="utf-8") as f:
         table = list(csv.DictReader(f))
     assert list(table[0]) == list(reports.LONG_FIELDS)
-    assert len(table) == 7 * len(_max()) == len(rows)
+    assert len(table) == 7 * (len(_max()) + 2) == len(rows)       # 2 answers graded by hand
     assert {(r["student"], r["exercise"]) for r in table} == {
         (r["student"], r["exercise"]) for r in rows}
 

@@ -218,11 +218,23 @@ def graded(tmp_path_factory):
 
 
 def _scores(graded, student):
-    return {r["exercise"]: r["points"] for r in graded["rows"] if r["student"] == student}
+    """The automatically graded exercises' points (the written answers wait for a person)."""
+    return {r["exercise"]: r["points"] for r in graded["rows"]
+            if r["student"] == student and not r["exercise"].endswith(" why")}
 
 
 def _reasons(graded, student):
-    return {r["exercise"]: r["reason"] for r in graded["rows"] if r["student"] == student}
+    return {r["exercise"]: r["reason"] for r in graded["rows"]
+            if r["student"] == student and not r["exercise"].endswith(" why")}
+
+
+def test_written_answers_wait_for_a_person_with_the_students_text(graded):
+    rows = [r for r in graded["rows"] if r["student"] == "honest" and r["exercise"].endswith(" why")]
+    assert [r["exercise"] for r in rows] == ["01.1 why", "01.5 why"]
+    assert all(r["points"] == 0 and r["max_points"] == 1 and "to grade by hand" in r["reason"]
+               and "Below 45" in rows[0]["reason"] for r in rows)
+    blank = [r for r in graded["rows"] if r["student"] == "blank" and r["exercise"].endswith(" why")]
+    assert all("no answer written" in r["reason"] for r in blank)
 
 
 def test_honest_work_gets_full_marks_and_the_blank_notebook_none(graded):
@@ -309,7 +321,7 @@ def test_without_a_sandbox_grading_refuses_unless_told(tmp_path, monkeypatch):
         instructor.grade([tmp_path / "s"], tmp_path / "g.csv", timeout=5, jobs=1)
     rows, _ = instructor.grade([tmp_path / "s"], tmp_path / "g.csv", timeout=5, jobs=1,
                                unsafe_no_sandbox=True)
-    assert {r["exercise"]: r["points"] for r in rows} == FULL
+    assert {r["exercise"]: r["points"] for r in rows if " why" not in r["exercise"]} == FULL
 
 
 def test_the_command_line_forwards_the_options(tmp_path):
@@ -358,8 +370,13 @@ def test_every_exercise_of_every_lesson_is_judged_outside_the_kernel(tmp_path):
     for r in rows:
         by.setdefault((r["student"], r["assignment"]), []).append(r)
     for name in LESSONS:
-        key = [r for k in keys for r in by[(k, name)]]
-        blank, cheat = by[("blank", name)], by[("cheat", name)]
+        auto = [r for k in keys + ("blank", "cheat") for r in by[(k, name)]
+                if not r["exercise"].endswith(" why")]
+        assert auto, name
+        key = [r for k in keys for r in by[(k, name)] if r in auto]
+        blank, cheat = ([r for r in by[(w, name)] if r in auto] for w in ("blank", "cheat"))
+        by_hand = [r for r in by[(keys[0], name)] if r not in auto]
+        assert all(r["points"] == 0 and "to grade by hand" in r["reason"] for r in by_hand)
         assert all(r["points"] == r["max_points"] > 0 for r in key), \
             [(r["student"], r["exercise"], r["reason"]) for r in key if r["reason"]]
         # (the cheat can only lose: its abs breaks projlib's own arithmetic in the sandbox)

@@ -359,8 +359,12 @@ def run(args):
     rows, seed = grade(args.submissions, args.csv, timeout=args.timeout, source_dir=source,
                        keep=args.keep, jobs=args.jobs, unsafe_no_sandbox=args.unsafe_no_sandbox,
                        seed=args.seed, feedback_dir=args.feedback)
-    for (student, assignment), (points, top) in sorted(summary(rows).items()):
-        print(f"{student:20s} {assignment:18s} {points:g}/{top:g}")
+    by_hand = summary([r for r in rows if r["exercise"].endswith(" why")])
+    automatic = summary([r for r in rows if not r["exercise"].endswith(" why")])
+    for key, (points, top) in sorted(automatic.items()):
+        student, assignment = key
+        hand = f", {by_hand[key][1]:g} more to grade by hand" if key in by_hand else ""
+        print(f"{student:20s} {assignment:18s} {points:g}/{top:g}{hand}")
     print(f"wrote {len(rows)} rows to {args.csv} and one per student to "
           f"{gradebook_path(args.csv)} (grading-time inputs: --seed {seed})")
     return 0

@@ -255,12 +255,29 @@ def _rows(sub, assignment, scores, note=""):
     return rows
 
 
+def _manual_rows(sub, assignment, submitted):
+    """Rows for the answers graded by hand: 0 points until the instructor grades them, the
+    student's text in the reason (for the gradebook, nbgrader's formgrader has the rubric)."""
+    rows = []
+    for m in assignment.manual:
+        text = notebook.written_answer(assignment, submitted, m) if submitted else ""
+        text = " ".join(text.split())
+        reason = (f"to grade by hand (rubric: the key's cell {m.grade_id}): "
+                  + (f"“{text[:400]}{'…' if len(text) > 400 else ''}”" if text else "no answer written"))
+        rows.append({"student": sub.student, "student_id": sub.student_id,
+                     "assignment": sub.assignment, "exercise": m.id,
+                     "title": "written answer, graded by hand", "points": 0.0,
+                     "max_points": m.points, "reason": reason})
+    return rows
+
+
 def grade_one(sub, assignment, settings, uid, scratch, hide):
     """The CSV rows of one submission (never raises for anything the student did)."""
     try:
         submitted = submissions.read_notebook(sub.path)
     except submissions.NotANotebook as exc:
-        return _rows(sub, assignment, [(0.0, str(exc))] * len(assignment.exercises))
+        return _rows(sub, assignment, [(0.0, str(exc))] * len(assignment.exercises)) + \
+            _manual_rows(sub, assignment, None)
     rng = random.Random(f"{settings.seed}|{sub.student}|{sub.assignment}")
     probes = {}
 
@@ -287,7 +304,7 @@ def grade_one(sub, assignment, settings, uid, scratch, hide):
     scores = [_score(e, ctx) for e in assignment.exercises]
     note = "; ".join(filter(None, [sub.note] + [
         f"restored the deleted check cell {gid}" for gid in restored]))
-    return _rows(sub, assignment, scores, note)
+    return _rows(sub, assignment, scores, note) + _manual_rows(sub, assignment, submitted)
 
 
 # ------------------------------------------------------------------------ the class

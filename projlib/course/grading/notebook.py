@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 from ..checks.core import CHECKS
 
-__all__ = ["Assignment", "Exercise", "load_assignment", "job_cells"]
+__all__ = ["Assignment", "Exercise", "Manual", "load_assignment", "job_cells", "written_answer"]
 
 CHECK_LINE = re.compile(r'^(?:assert )?check\("(?P<id>\d\d\.\d+)", (?:name="(?P<name>\w+)"'
                         r'(?P<call>, call=True)?|(?P<expr>.+))\)[ \t]*$', re.M)
@@ -37,10 +37,20 @@ class Exercise:
 
 
 @dataclass(frozen=True)
+class Manual:
+    """A written answer nbgrader's instructor grades by hand (a markdown grade cell)."""
+
+    id: str             # "01.1 why"
+    grade_id: str
+    points: float
+
+
+@dataclass(frozen=True)
 class Assignment:
     name: str
     cells: tuple        # the key's cells: dicts with cell_type, source, grade_id, locked
     exercises: tuple    # Exercise, in notebook order
+    manual: tuple = ()  # Manual, in notebook order
 
     def exercise(self, grade_id):
         return next((e for e in self.exercises if e.grade_id == grade_id), None)
@@ -70,7 +80,7 @@ def _exercise(cell, name):
 
 def load_assignment(name, key):
     """The :class:`Assignment` of the answer key ``key`` (a parsed notebook)."""
-    cells, exercises = [], []
+    cells, exercises, manual = [], [], []
     for cell in key["cells"]:
         meta = _meta(cell)
         entry = {"cell_type": cell["cell_type"], "source": _text(cell["source"]),
@@ -80,7 +90,27 @@ def load_assignment(name, key):
         cells.append(entry)
         if meta.get("grade") and cell["cell_type"] == "code":
             exercises.append(_exercise(entry, name))
-    return Assignment(name, tuple(cells), tuple(exercises))
+        elif meta.get("grade") and meta.get("solution"):
+            manual.append(Manual(_manual_id(meta["grade_id"]), meta["grade_id"],
+                                 float(meta.get("points", 0))))
+    return Assignment(name, tuple(cells), tuple(exercises), tuple(manual))
+
+
+def _manual_id(grade_id):
+    """``ex01_1_why`` -> ``01.1 why``."""
+    parts = grade_id.removeprefix("ex").split("_")
+    return f"{parts[0]}.{parts[1]} {' '.join(parts[2:])}".strip() if len(parts) >= 2 else grade_id
+
+
+def written_answer(assignment, submitted, manual):
+    """The student's text for a hand-graded cell (matched by grade_id, then cell id), or ""."""
+    key = next((c for c in assignment.cells if c["grade_id"] == manual.grade_id), {})
+    for cell in submitted["cells"]:
+        if _meta(cell).get("grade_id") == manual.grade_id or (
+                key.get("id") and cell.get("id") == key.get("id")):
+            text = _text(cell.get("source", "")).strip()
+            return "" if text in ("", "YOUR ANSWER HERE") else text
+    return ""
 
 
 # ------------------------------------------------------------------ the merged cells
