@@ -363,7 +363,7 @@ def test_every_check_of_the_notebooks_exists():
     for path in sorted(Path(__file__).parent.parent.glob("exercises/source/*.ipynb")):
         for cell in json.loads(path.read_text())["cells"]:
             ids.update(re.findall(r'check\("(\d\d\.\d)"', "".join(cell["source"])))
-    assert ids == set(checks.core.CHECKS)
+    assert ids == {e for e in checks.core.CHECKS if not checks.core.tryit(e)}
 
 
 def test_the_checks_public_names_hand_out_no_expected_value():

@@ -1,4 +1,4 @@
-"""The lessons' display helpers: Markdown tables and Try-it checks."""
+"""The lessons' display helpers: Markdown tables and verdicts on the paper's numbers."""
 import pytest
 
 from projlib.course import display
@@ -23,28 +23,6 @@ def test_an_already_escaped_pipe_is_not_escaped_twice():
 def test_a_row_of_the_wrong_length_is_an_error_naming_the_row():
     with pytest.raises(ValueError, match=r"rows\[1\] has 1 entries, the header has 2"):
         display.markdown_table(["a", "b"], [["1", "2"], ["3"]])
-
-
-def test_check_answer_without_an_answer_prints_the_hint_and_not_a_verdict(capsys):
-    assert display.check_answer(None, lambda x: x == 42, "think of six times seven") is None
-    out = capsys.readouterr().out
-    assert "think of six times seven" in out and "42" not in out and "✓" not in out
-
-
-def test_check_answer_accepts_a_right_answer(capsys):
-    assert display.check_answer(0.1 + 0.2, lambda x: abs(x - 0.3) < 1e-12, "add") is None
-    assert "✓" in capsys.readouterr().out
-
-
-def test_check_answer_rejects_a_wrong_answer_with_the_hint_and_without_the_answer():
-    with pytest.raises(AssertionError) as info:
-        display.check_answer(41, lambda x: x == 42, "six times seven")
-    assert "six times seven" in str(info.value) and "42" not in str(info.value)
-
-
-def test_check_answer_turns_a_crash_of_the_test_into_a_hint():
-    with pytest.raises(AssertionError, match="a number, please"):
-        display.check_answer("forty", lambda x: abs(x - 42) < 1, "a number, please")
 
 
 def test_verdict_allows_one_unit_of_the_last_quoted_digit():

@@ -108,7 +108,7 @@ def _solution_lines(source):
 def _expected_values_as_text(lesson):
     """Each numeric check's expected value of a lesson, in every common rounding."""
     for exercise, c in checks.core.CHECKS.items():
-        if exercise.startswith(lesson) and c.kind == "number":
+        if exercise.startswith(lesson) and c.kind == "number" and not checks.core.tryit(exercise):
             value = float(checks.core.reference(exercise))
             for digits in (4, 5, 6, 8):
                 for rep in {f"{value:.{digits}g}", f"{abs(value):.{digits}g}",

@@ -1,4 +1,5 @@
-"""Small display helpers for the lessons: Markdown tables and Try-it checks.
+"""Small display helpers for the lessons: Markdown tables and the paper's numbers' verdicts
+(the Try-it checks are data in projlib.course.checks.tryit).
 
 No physics here.  IPython is imported only when something is displayed, so
 the module imports (and is tested) without a notebook.
@@ -47,39 +48,6 @@ def show_table(header, rows):
     from IPython.display import Markdown, display
 
     display(Markdown(markdown_table(header, rows)))
-
-
-def check_answer(answer, is_right, hint):
-    """Feedback for a lesson's "Try it": never shows the expected value.
-
-    Parameters
-    ----------
-    answer : object or None
-        The student's answer; ``None`` means "not answered yet".
-    is_right : callable
-        ``answer -> bool``, the test (with its tolerance).
-    hint : str
-        Shown when the answer is missing or wrong.
-
-    Returns
-    -------
-    None
-        (The verdict is printed, so a notebook cell shows no ``Out[...]`` value.)
-
-    Raises
-    ------
-    AssertionError
-        When the answer is wrong (the message is the hint).
-    """
-    if answer is None:
-        print(f"Not answered yet: set the answer above and run this cell again. Hint: {hint}")
-        return
-    try:
-        ok = bool(is_right(answer))
-    except (TypeError, ValueError, ArithmeticError) as error:
-        raise AssertionError(f"Could not check {answer!r} ({error}). Hint: {hint}") from None
-    assert ok, f"Not yet. Hint: {hint}"
-    print("✓ Correct.")
 
 
 def verdict(computed, quoted):

@@ -91,7 +91,7 @@ def _answer_values():
     """
     from .checks import core
     return [(exercise, float(core.reference(exercise))) for exercise, c in sorted(core.CHECKS.items())
-            if c.kind == "number"]
+            if c.kind == "number" and not core.tryit(exercise)]
 
 
 def _value_texts(values):

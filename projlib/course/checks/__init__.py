@@ -19,13 +19,13 @@ judges in its own process.
 >>> bool(check("01.1", pl.optimum_angle(pl.Vacuum(), zeta=-0.3).theta_deg))
 True
 """
-from . import core, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07
+from . import core, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07, tryit
 from .core import check, feedback
 from .variants import variant
 
 __all__ = ["check", "exercises", "feedback", "variant"]
 
-for _lesson in (lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07):
+for _lesson in (lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07, tryit):
     core.CHECKS.update(_lesson.CHECKS)
 del _lesson
 

@@ -12,7 +12,7 @@ import numpy as np
 import projlib as pl
 from projlib.core.validate import show
 
-__all__ = ["CHECKS", "Check", "Sampled", "Verdict", "check", "feedback", "projlib_names", "reaches_projlib", "verdict"]
+__all__ = ["CHECKS", "Check", "Sampled", "Verdict", "check", "feedback", "projlib_names", "reaches_projlib", "tryit", "verdict"]
 
 #: g in m/s^2: a dimensional formula is off by this factor (or by its inverse).
 G_SI = 9.81
@@ -20,9 +20,14 @@ _G_REL = 0.01            # 9.80665 and 9.8 count as "g" too
 
 NOT_DONE = "not done yet: replace `raise NotImplementedError()` with your code"
 
-#: exercise id "NN.k" -> its Check, from the lesson modules (filled by
+#: exercise id "NN.k" (graded) or "NN.Tk" (a lesson's Try it) -> its Check, from the lesson modules (filled by
 #: projlib.course.checks, in lesson order).
 CHECKS = {}
+
+
+def tryit(exercise):
+    """Whether ``exercise`` is a lesson's Try-it task ("NN.Tk"), ungraded, not an exercise "NN.k"."""
+    return isinstance(exercise, str) and exercise[3:4] == "T"
 
 
 # --------------------------------------------------------------------------- helpers
@@ -109,6 +114,11 @@ def _as_number(answer):
     return (None, hint) if hint else (value, None)
 
 
+def as_number(answer):
+    """(float, None) for an answer that reads as one real number, else (None, hint)."""
+    return _as_number(answer)
+
+
 def _unit_hint(answer, expected, unit, atol, rtol):
     """Degrees for radians (or back), or the complement of the angle."""
     deg = 180.0 / math.pi
@@ -180,6 +190,9 @@ class Check:
     #: The check's numbers come from the student's variant: ``expected`` and ``mistakes``
     #: take it (a :class:`~projlib.course.checks.variants.Variant`) as their argument.
     varies: bool = False
+    #: The hint for an answer that is still ``None`` (a lesson's Try-it cell not filled
+    #: in); None: judged like any other answer.
+    unanswered: str = None
 
     @property
     def collect(self):
@@ -430,7 +443,7 @@ def verdict(exercise, answer, probes=None, variant=None):
                "choice": _verdict_choice, "figure": lambda c, a: c.judge(a),
                "custom": lambda c, a: c.judge(a)}[c.kind]
     try:
-        ok, hint = verdict(c, answer)
+        ok, hint = (False, c.unanswered) if answer is None and c.unanswered else verdict(c, answer)
     except NotImplementedError:
         ok, hint = False, NOT_DONE
     except Exception:               # an answer nobody planned for: a hint, never a traceback
@@ -477,8 +490,8 @@ _NO_ANSWER = object()
 def _named_answer(exercise, name, call, namespace):
     """(answer, None) for the notebook's ``name`` (called when ``call``), else (None, hint)."""
     if not isinstance(name, str) or name not in namespace:
-        return None, (f"not answered yet: run the cell above that defines {name} "
-                      "(after replacing `raise NotImplementedError()` with your code)")
+        todo = "" if tryit(exercise) else " (after replacing `raise NotImplementedError()` with your code)"
+        return None, f"not answered yet: run the cell above that defines {name}{todo}"
     answer = namespace[name]
     if not call:
         return answer, None

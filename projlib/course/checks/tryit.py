@@ -1,0 +1,381 @@
+"""The checks of the lessons' "Try it" tasks (notebooks/NN_*.ipynb): id "NN.Tk" -> Check.
+
+Ungraded: the graded exercises ("NN.k") come only from exercises/source.  Each
+reference is computed here with projlib when the check runs (no stored answer); the
+tolerance is the precision the task text asks for; no hint holds a call to type, a
+formula to type or the value.
+"""
+import math
+
+import numpy as np
+import sympy as sp
+from scipy.optimize import brentq, minimize_scalar
+
+import projlib as pl
+
+from ...paper import formulas, perturbation, runup
+from ..lesson_tools import taylor_coefficients
+from .core import Check, as_number, close
+
+#: The hint for an answer still ``None`` (the student's cell not filled in yet).
+UNANSWERED = "not answered yet: replace None in the cell above with your answer, run it, then run this cell"
+
+
+def _root(f, a, b):
+    return brentq(f, a, b, xtol=1e-14, rtol=1e-14)
+
+
+# ------------------------------------------------------------------------- 01 vacuum
+def _zeta_for(angle_deg):
+    return _root(lambda z: formulas.vacuum_optimum_angle(z) - math.radians(angle_deg), -10.0, 0.49)
+
+
+def _farther_at_minus_03():
+    far = [pl.flight_range(pl.Vacuum(), math.radians(a), zeta=-0.3) for a in (30, 60)]
+    return 30 if far[0] > far[1] else 60
+
+
+_EQ10_NOT_ZERO = "your function is not zero at the optimum angle for every zeta: check the derivative and the squaring"
+_EQ10_ZERO_EVERYWHERE = "your function vanishes away from the optimum too: it must be zero only where dL/dtheta = 0"
+_EQ10_PROBES = (-1.0, -0.3, 0.0, 0.2)
+
+
+def _judge_eq10(f):
+    if not callable(f):
+        return False, f"expected a function of (theta, zeta), got {type(f).__name__}"
+    try:
+        at_opt = [float(f(formulas.vacuum_optimum_angle(z), z)) for z in _EQ10_PROBES]
+        away = [float(f(0.3, z)) for z in _EQ10_PROBES]
+    except Exception as exc:  # noqa: BLE001 (the student's error, as a hint)
+        return False, f"your function raised {type(exc).__name__} at the probe angles: {exc}"
+    if not all(abs(v) < 1e-9 for v in at_opt):
+        return False, _EQ10_NOT_ZERO
+    if not all(abs(v) > 1e-6 for v in away):
+        return False, _EQ10_ZERO_EVERYWHERE
+    return True, None
+
+
+# --------------------------------------------------------------------------- 02 drag
+def _quadratic_drag(e):
+    return pl.optimum_angle(pl.QuadraticAero(eps_d=e)).theta
+
+
+def _linear_drag(a):
+    return pl.optimum_angle(pl.LinearAero(alpha=a)).theta
+
+
+def _drags_for_42():
+    target = math.radians(42)
+    return (_root(lambda e: _quadratic_drag(e) - target, 0.1, 2.0),
+            _root(lambda a: _linear_drag(a) - target, 0.01, 1.0))
+
+
+def _effective_alpha():
+    return _root(lambda a: _linear_drag(a) - _quadratic_drag(1.0), 0.1, 1.0)
+
+
+# --------------------------------------------------------------------------- 03 lift
+def _loop_beta(angle_deg=85.0):
+    # positive at weak lift, negative beyond the first loop: bracket the first sign change
+    return _root(lambda b: formulas.lift_only_range(b, math.radians(angle_deg)), 0.1, 0.6)
+
+
+def _no_jump_beta():
+    best = minimize_scalar(lambda t: -(math.sin(t) + math.cos(t)), bounds=(0.0, math.pi / 2),
+                           method="bounded", options={"xatol": 1e-10})
+    return 1.0 / -best.fun
+
+
+def _branch_beta():
+    def beta_t(b):
+        return b * formulas.lift_only_flight_time(b, formulas.lift_only_optimum_angle(b))
+    return _root(lambda b: beta_t(b) - math.pi / 2, 0.5, 0.95)
+
+
+def _delta(zeta):
+    return (pl.optimum_angle(pl.QuadraticAero(eps_l=0.5), zeta=zeta).theta_deg
+            - pl.optimum_angle(pl.LinearAero(beta=0.5), zeta=zeta).theta_deg)
+
+
+# ----------------------------------------------------------------------- 04 combined
+def _linear(alpha, r):
+    return pl.optimum_angle(pl.LinearAero(alpha=alpha, beta=r * alpha)).theta
+
+
+def _quadratic(eps, r):
+    return pl.optimum_angle(pl.QuadraticAero(eps_d=eps, eps_l=r * eps)).theta
+
+
+def _eq13_root():
+    return max(np.roots([-1 / 8, 1 / 6, 1 / 9]).real)      # c2 = 1/9 + r/6 - r^2/8 = 0
+
+
+def _alpha_coefficient(k, angle_of=_linear, r=None):
+    r = _eq13_root() if r is None else r
+    return taylor_coefficients(lambda e: angle_of(e, r), h=0.01, degree=4, angle0=math.pi / 4)[k]
+
+
+def _r_below_30(angle_of, alpha=0.5):
+    return _root(lambda r: angle_of(alpha, r) - math.radians(30), 0.0, 3.0)
+
+
+_PAIR_SWAPPED = "the two are swapped: the linearized model first, then the quadratic law"
+_PAIR_BETA = "these look like beta = r alpha (half of r at alpha = 0.5): enter the ratio r"
+_PAIR_LINEAR = "the linearized model's r is right; the quadratic law's is not yet"
+_PAIR_QUADRATIC = "the quadratic law's r is right; the linearized model's is not yet"
+_PAIR_SHAPE = "expected two numbers, (r for the linearized model, r for the quadratic law)"
+
+
+def _pair():
+    return _r_below_30(_linear), _r_below_30(_quadratic)
+
+
+def _judge_pair(answer):
+    if answer is None:
+        return False, UNANSWERED
+    try:
+        values = [as_number(x) for x in answer]
+    except TypeError:
+        return False, _PAIR_SHAPE
+    if isinstance(answer, str) or len(values) != 2:
+        return False, _PAIR_SHAPE
+    if any(hint for _, hint in values):
+        return False, next(hint for _, hint in values if hint)
+    (lin, _), (quad, _) = values
+    want = _pair()
+    ok = [abs(lin - want[0]) <= 1e-3, abs(quad - want[1]) <= 1e-3]
+    if all(ok):
+        return True, None
+    if close([lin, quad], want[::-1], 1e-3, 0.0):
+        return False, _PAIR_SWAPPED
+    if close([lin, quad], [0.5 * w for w in want], 1e-3, 0.0):
+        return False, _PAIR_BETA
+    if ok[0] or ok[1]:
+        return False, _PAIR_LINEAR if ok[0] else _PAIR_QUADRATIC
+    return False, "not yet: both at alpha = 0.5, the ratio r at which the optimum reaches 30 degrees"
+
+
+# ------------------------------------------------------------------ 05 perturbation
+def _numerical_error_deg(n):
+    num = pl.optimum_angle(pl.LinearAero(alpha=0.5, beta=0.25)).theta
+    return abs(math.degrees(perturbation.optimum_angle(0.5, 0.5, order=n) - num))
+
+
+def _lowest_order():
+    return next(n for n in range(9) if _numerical_error_deg(n) < 0.1)
+
+
+_ORDER_LOW = "too low: that order is still more than 0.1 degrees from the numerical optimum"
+_ORDER_HIGH = "that order is within 0.1 degrees, but a lower one is too"
+
+
+def _judge_order(answer):
+    if answer is None:
+        return False, UNANSWERED
+    value, hint = as_number(answer)
+    if hint:
+        return False, hint.replace("a number", "a whole number (the order)")
+    if value != int(value) or not 0 <= value <= 8:
+        return False, "expected an order, a whole number from 0 to 8"
+    n, want = int(value), _lowest_order()
+    if n == want:
+        return True, None
+    return False, _ORDER_LOW if n < want else _ORDER_HIGH
+
+
+def _theta1(zeta, r):
+    # order 1 is theta0 + alpha theta1 exactly: theta1 is its slope in alpha
+    return (perturbation.optimum_angle(1.0, r, order=1, zeta=zeta)
+            - perturbation.optimum_angle(0.0, r, order=1, zeta=zeta))
+
+
+def _theta0(zeta):
+    return perturbation.optimum_angle(0.0, 0.0, order=0, zeta=zeta)
+
+
+def _lift_ratio(k=8, pure_lift=True):
+    ser = perturbation.series(8)
+    j = (lambda n: n) if pure_lift else (lambda n: 0)
+    return abs(float(ser.coefficient("theta_opt", k, j(k)) / ser.coefficient("theta_opt", k - 1, j(k - 1))))
+
+
+# ----------------------------------------------------------------------- 06 run-up
+def _gamma_for_20(zeta=-0.3):
+    return _root(lambda g: runup.optimum(g, zeta).theta_deg - 20.0, 0.5, 100.0)
+
+
+_GAMMA, _PSI = sp.symbols("gamma psi")       # section 2's g_ and psi_
+_L_SAMPLES = ((0.3, 0.4), (1.0, 0.9), (2.5, 1.2), (0.05, 0.2))
+_L_ZETA = "your L depends on psi_ and g_ but is not the range at zeta = 0: compare u_i and v_i with Eq. 17"
+_L_HALF = "off by a factor of 2: at zeta = 0 the range is twice u_i v_i"
+_L_SYMBOLS = "use the symbols g_ (gamma) and psi_ of section 2, and no others"
+
+
+def _range_at_level(g, psi):
+    u, v = runup.launch_velocity(g, psi)
+    return u * (v + math.sqrt(v * v))
+
+
+def _judge_l(answer):
+    if answer is None:
+        return False, UNANSWERED
+    if not isinstance(answer, sp.Expr):
+        return False, f"expected a sympy expression in g_ and psi_, got {type(answer).__name__}"
+    names = {s.name: s for s in answer.free_symbols}
+    if not set(names) <= {"gamma", "psi"}:
+        return False, _L_SYMBOLS
+    g_, psi_ = names.get("gamma", _GAMMA), names.get("psi", _PSI)
+    try:
+        mine = [float(answer.subs({g_: g, psi_: p})) for g, p in _L_SAMPLES]
+    except (TypeError, ValueError):
+        return False, "your expression does not evaluate to a real number for gamma > 0, 0 < psi < 90 degrees"
+    want = [_range_at_level(g, p) for g, p in _L_SAMPLES]
+    if close(mine, want, 1e-9, 1e-9):
+        return True, None
+    if close(mine, [w / 2 for w in want], 1e-9, 1e-9) or close(mine, [2 * w for w in want], 1e-9, 1e-9):
+        return False, _L_HALF
+    return False, _L_ZETA
+
+
+def _eq20_error_deg(g):
+    return math.degrees(math.acos(runup.eq20_cos_psi(g, 0.0))) - runup.optimum(g, 0.0).psi_deg
+
+
+# ---------------------------------------------------------------------- the table
+def _t(title, expected, **kw):
+    return Check(title, kw.pop("kind", "number"), expected, unanswered=UNANSWERED, **kw)
+
+
+CHECKS = {
+    "01.T1": _t(
+        "landing height zeta at which the vacuum optimum is 40 degrees (4 decimals)",
+        lambda: _zeta_for(40), atol=1e-4, rtol=0.0,
+        mistakes=lambda: [
+            (1.0 - 1.0 / (2.0 * math.sin(40) ** 2), "math.sin takes radians: convert the 40 degrees first"),
+            (1.0 - 1.0 / (2.0 * math.sin(math.radians(40))), "the formula has sin squared"),
+            (_zeta_for(50), "that is the landing height for 50 degrees: 40 is below 45, so zeta < 0")],
+        fallback="not yet: solve the optimum condition for zeta by hand, with the angle in radians"),
+    "01.T2": _t(
+        "at zeta = -0.3, which flies farther: 30 or 60 degrees?", _farther_at_minus_03, kind="choice",
+        fallback="not this one: compare the two ranges at zeta = -0.3; where is the optimum there?"),
+    "01.T3": _t(
+        "my_eq10(theta, zeta): the left-hand side of Eq. 10, zero at the optimum", None, kind="custom",
+        judge=_judge_eq10,
+        mistakes=lambda: [(lambda th, z: math.sin(th) ** 2 - 0.5, _EQ10_NOT_ZERO),
+                          (lambda th, z: 0.0, _EQ10_ZERO_EVERYWHERE)],
+        fallback=_EQ10_NOT_ZERO),
+    "02.T1": _t(
+        "ratio quadratic drag / linearized drag at which each optimum is 42 degrees (2 decimals)",
+        lambda: _drags_for_42()[0] / _drags_for_42()[1], atol=0.01, rtol=0.0,
+        mistakes=lambda: [
+            (_drags_for_42()[1] / _drags_for_42()[0], "the ratio is inverted: the quadratic law's drag on top"),
+            (_drags_for_42()[0], "that is the quadratic law's drag alone; divide by the linearized one"),
+            (_drags_for_42()[1], "that is the linearized model's drag alone; the ratio is asked for"),
+            (pl.initial_slope(_linear_drag) / pl.initial_slope(_quadratic_drag),
+             "that is the ratio of the initial slopes; the task asks for the ratio of the drags at 42 degrees")],
+        fallback="not yet: find each drag where its optimum angle is 42 degrees (in radians), then divide"),
+    "02.T2": _t(
+        "effective alpha: linearized optimum = quadratic-law optimum at eps_D = 1 (4 decimals)",
+        _effective_alpha, atol=1e-4, rtol=0.0,
+        mistakes=lambda: [(1.0, "that is eps_D itself; the linearized model needs a smaller alpha for the same angle")],
+        fallback="not yet: vary alpha until the linearized optimum equals the quadratic law's at eps_D = 1"),
+    "02.T3": _t(
+        "initial slope of the quadratic law from your closed form (5 decimals)",
+        lambda: pl.initial_slope(_quadratic_drag), unit="rad", atol=1e-5, rtol=0.0,
+        mistakes=lambda: [
+            (pl.initial_slope(_linear_drag), "that is the linearized model's slope (Eq. 13), not the quadratic law's"),
+            (pl.initial_slope(formulas.cohen_angle), "that is Cohen's Eq. 14, an approximation"),
+            (4 * pl.initial_slope(_quadratic_drag), "off by a factor of 4: divide L1'(pi/4) by -L0''(pi/4)")],
+        fallback="not yet: check L1 (the first-order range) and its derivative at pi/4"),
+    "03.T1": _t(
+        "smallest beta at which the 85-degree flight loops backwards (3 decimals)",
+        _loop_beta, atol=5e-4, rtol=0.0,
+        mistakes=lambda: [
+            (1.0, "that is where the optimum angle reaches 0; the 85-degree flight loops much earlier"),
+            (_loop_beta(80.0), "that is for 80 degrees; the task is about 85"),
+            (_branch_beta(), "that is where the printed branch fails at the optimum (task 3), not the loop")],
+        fallback="not yet: find where the range at 85 degrees changes sign, with a bracket around it"),
+    "03.T2": _t(
+        "largest beta below which the printed Eq. 15 never jumps (4 decimals)",
+        _no_jump_beta, atol=1e-4, rtol=0.0,
+        mistakes=lambda: [
+            (1.0, "that is where it first jumps at 0 or 90 degrees; sin + cos is larger in between"),
+            (1.0 / _no_jump_beta(), "inverted: beta is 1 over the largest value of sin + cos"),
+            (_branch_beta(), "that is where it jumps at the optimum angle (task 3), not at any angle")],
+        fallback="not yet: find the largest value of sin + cos between 0 and 90 degrees"),
+    "03.T3": _t(
+        "beta where the principal branch first fails at the optimum, your closed form (8 decimals)",
+        _branch_beta, atol=1e-8, rtol=0.0,
+        mistakes=lambda: [
+            (_no_jump_beta(), "that is task 2's bound (any angle); at the optimum the angle is tied to beta"),
+            (_branch_beta() ** 2, "that is beta squared: take the square root"),
+            (math.sqrt(4 - _branch_beta() ** 2), "the other root: beta is below 1 here")],
+        fallback="not yet: combine the two conditions on cos theta and eliminate theta"),
+    "03.T4": _t(
+        "Delta at eps_L = beta = 0.5, zeta = -0.3, in degrees (3 decimals)",
+        lambda: _delta(-0.3), unit="deg", atol=1e-3, rtol=0.0,
+        mistakes=lambda: [(_delta(0.0), "that is at zeta = 0; land at zeta = -0.3")],
+        fallback="not yet: the quadratic law minus the linearized model, both with lift 0.5 at zeta = -0.3"),
+    "04.T1": _t(
+        "alpha^2 coefficient of the numerical Eq. 9 optimum at r = eq13_root (4 decimals)",
+        lambda: _alpha_coefficient(2), atol=1e-4, rtol=0.0,
+        mistakes=lambda: [
+            (_alpha_coefficient(1), "that is the alpha coefficient (first order); the alpha^2 one is next"),
+            (_alpha_coefficient(2, _quadratic), "that is the quadratic law; the task asks for Eq. 9"),
+            (_alpha_coefficient(2, r=0.0), "that is at r = 0; use r = eq13_root")],
+        fallback="not yet: the coefficient of alpha^2 of the linearized model's optimum, at the ratio eq13_root"),
+    "04.T2": _t(
+        "(r linearized, r quadratic law) at which the optimum at alpha = 0.5 is 30 degrees (3 decimals)",
+        _pair, kind="custom", judge=_judge_pair,
+        mistakes=lambda: [(_pair()[::-1], _PAIR_SWAPPED), ((0.5 * _pair()[0], 0.5 * _pair()[1]), _PAIR_BETA),
+                          ((_pair()[0], 0.0), _PAIR_LINEAR)],
+        fallback="not yet: both at alpha = 0.5, the ratio r at which the optimum reaches 30 degrees"),
+    "04.T3": _t(
+        "optimum of Eq. 9 at alpha = 0.1, r = 1, zeta = -0.3, in degrees (4 decimals)",
+        lambda: pl.optimum_angle(pl.LinearAero(alpha=0.1, beta=0.1), zeta=-0.3).theta_deg,
+        unit="deg", atol=1e-4, rtol=0.0,
+        mistakes=lambda: [
+            (pl.optimum_angle(pl.LinearAero(alpha=0.1, beta=0.1)).theta_deg,
+             "that is at zeta = 0; the task lands at zeta = -0.3"),
+            (pl.optimum_angle(pl.LinearAero(alpha=0.1), zeta=-0.3).theta_deg,
+             "that is without lift: r = 1 means beta = alpha"),
+            (pl.optimum_angle(pl.QuadraticAero(eps_d=0.1, eps_l=0.1), zeta=-0.3).theta_deg,
+             "that is the quadratic law; the task asks for Eq. 9 (linearized)")],
+        fallback="not yet: the linearized model with drag 0.1 and lift r times that, landing at zeta = -0.3"),
+    "05.T1": _t(
+        "lowest order within 0.1 degrees of the numerical optimum at alpha = 0.5, r = 0.5",
+        _lowest_order, kind="custom", judge=_judge_order,
+        mistakes=lambda: [(_lowest_order() - 1, _ORDER_LOW), (_lowest_order() + 1, _ORDER_HIGH)],
+        fallback=_ORDER_LOW),
+    "05.T2": _t(
+        "theta_1 at zeta = -0.3, r = 0.5, in radians per unit alpha (6 decimals)",
+        lambda: _theta1(-0.3, 0.5), unit="rad", atol=1e-6, rtol=0.0,
+        mistakes=lambda: [
+            (_theta1(0.0, 0.5), "that is at zeta = 0 (Eq. 13); the task lands at zeta = -0.3"),
+            (_theta1(-0.3, 0.0), "that is at r = 0 (drag only); use r = 0.5"),
+            (_theta0(-0.3), "that is theta_0, the vacuum angle; theta_1 is the coefficient of alpha")],
+        fallback="not yet: the coefficient of alpha in the series at zeta = -0.3, r = 0.5"),
+    "05.T3": _t(
+        "|c_8 / c_7| of the pure-lift coefficients (6 decimals)",
+        _lift_ratio, atol=1e-6, rtol=0.0,
+        mistakes=lambda: [
+            (1.0 / _lift_ratio(), "inverted: c_8 on top"),
+            (_lift_ratio(pure_lift=False), "that is for drag (beta^0 terms); pure lift is the beta^k term of order k")],
+        fallback="not yet: the coefficients of beta^8 and beta^7 of theta_opt, their ratio, its absolute value"),
+    "06.T1": _t(
+        "run-up gamma at which a long jumper's optimum initial angle is 20 degrees (3 decimals)",
+        _gamma_for_20, atol=1e-3, rtol=0.0,
+        mistakes=lambda: [(_gamma_for_20(0.0), "that is at zeta = 0; a long jumper lands at zeta = -0.3")],
+        fallback="not yet: raise gamma until the optimum initial angle (theta, not psi) is 20 degrees at zeta = -0.3"),
+    "06.T2": _t(
+        "L(psi) at zeta = 0 as a sympy expression in g_ and psi_", None, kind="custom", judge=_judge_l,
+        mistakes=lambda: [(_GAMMA * sp.sin(_PSI), _L_ZETA), ((_GAMMA + sp.cos(_PSI)) * sp.sin(_PSI), _L_HALF),
+                          (sp.Symbol("x") * _PSI, _L_SYMBOLS)],
+        fallback=_L_ZETA),
+    "06.T3": _t(
+        "error of the literal Eq. 20 at gamma = 1e-6, zeta = 0, in degrees (3 significant digits)",
+        lambda: _eq20_error_deg(1e-6), unit="deg", atol=0.0, rtol=5e-3,
+        mistakes=lambda: [(_eq20_error_deg(1e-6) / runup.optimum(1e-6, 0.0).psi_deg,
+                           "that is a relative error; the task asks for the difference in degrees")],
+        fallback="not yet: the literal formula's angle minus the safe optimum, both in degrees, at gamma = 1e-6"),
+}

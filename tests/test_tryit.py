@@ -1,0 +1,242 @@
+"""The lessons' Try-it checks ("NN.Tk", projlib.course.checks.tryit): the right answer,
+computed here independently (scipy, closed forms), passes, also rounded to the precision
+the task asks for; typical wrong answers get their hints; None and a wrong type get a
+one-line hint, never a traceback; no hint shows a call, solution code or the value."""
+import json
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq, minimize_scalar
+
+from projlib.course import checks
+from projlib.course.checks import check, feedback, tryit
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+# ---------------------------------------------------------------- independent answers
+def _vacuum_range(th, z):
+    s, c = math.sin(th), math.cos(th)
+    return c * (s + math.sqrt(s * s - 2 * z))
+
+
+def _vacuum_opt(z):
+    return minimize_scalar(lambda th: -_vacuum_range(th, z), bounds=(0.01, 1.5), method="bounded",
+                           options={"xatol": 1e-12}).x
+
+
+def _flight_range(drag, lift, theta, quadratic):
+    """Range of Eq. 4 (quadratic) or Eq. 9 (linearized, speed frozen at 1), solved here."""
+    def rhs(t, s):
+        u, v = s[2], s[3]
+        q = math.hypot(u, v) if quadratic else 1.0
+        return [u, v, -drag * q * u - lift * q * v, -1.0 - drag * q * v + lift * q * u]
+    land = lambda t, s: s[1]                                     # noqa: E731
+    land.terminal, land.direction = True, -1
+    sol = solve_ivp(rhs, (0, 20), [0, 0, math.cos(theta), math.sin(theta)], events=land,
+                    rtol=1e-12, atol=1e-12, first_step=1e-6)
+    return sol.y_events[0][-1][0]
+
+
+def _optimum(drag, lift=0.0, quadratic=True):
+    return minimize_scalar(lambda th: -_flight_range(drag, lift, th, quadratic), bounds=(0.2, 1.2),
+                           method="bounded", options={"xatol": 1e-9}).x
+
+
+def _answer(exercise):
+    """The right answers, each by a route of its own (no projlib)."""
+    if exercise == "01.T1":
+        return 1 - 1 / (2 * math.sin(math.radians(40)) ** 2)
+    if exercise == "01.T2":
+        return 30 if _vacuum_range(math.radians(30), -0.3) > _vacuum_range(math.radians(60), -0.3) else 60
+    raise KeyError(exercise)
+
+
+def _lift_only_range(beta, theta):
+    """Eq. 9 with lift only: the speed turns at the rate beta (a circle of radius 1/beta
+    with gravity), solved numerically here."""
+    return _flight_range(0.0, beta, theta, quadratic=False)
+
+
+INDEPENDENT = {
+    "01.T1": lambda: _answer("01.T1"),
+    "02.T1": lambda: (brentq(lambda e: _optimum(e) - math.radians(42), 0.3, 1.0, xtol=1e-8)
+                      / brentq(lambda a: _optimum(a, quadratic=False) - math.radians(42), 0.1, 0.5,
+                               xtol=1e-8)),
+    "02.T2": lambda: brentq(lambda a: _optimum(a, quadratic=False) - _optimum(1.0), 0.2, 0.6, xtol=1e-8),
+    "03.T1": lambda: brentq(lambda b: _lift_only_range(b, math.radians(85)), 0.1, 0.5, xtol=1e-8),
+    "03.T2": lambda: 1 / -minimize_scalar(lambda t: -(math.sin(t) + math.cos(t)), bounds=(0, 1.5),
+                                          method="bounded", options={"xatol": 1e-10}).fun,
+    "03.T3": lambda: math.sqrt(2 - math.sqrt(2)),
+    "04.T3": lambda: math.degrees(minimize_scalar(
+        lambda th: -_flight_range_z(0.1, 0.1, th, -0.3), bounds=(0.2, 1.2), method="bounded",
+        options={"xatol": 1e-10}).x),
+    "06.T1": lambda: brentq(lambda g: _runup_theta_deg(g, -0.3) - 20.0, 1.0, 5.0, xtol=1e-10),
+}
+
+
+def _flight_range_z(alpha, beta, theta, zeta):
+    def rhs(t, s):
+        return [s[2], s[3], -alpha * s[2] - beta * s[3], -1.0 - alpha * s[3] + beta * s[2]]
+    land = lambda t, s: s[1] - zeta                               # noqa: E731
+    land.terminal, land.direction = True, -1
+    sol = solve_ivp(rhs, (0, 20), [0, 0, math.cos(theta), math.sin(theta)], events=land,
+                    rtol=1e-12, atol=1e-12)
+    return sol.y_events[0][-1][0]
+
+
+def _runup_theta_deg(gamma, zeta):
+    """Eq. 17-18 by brute force: the best psi, then the launch angle theta."""
+    def rng(psi):
+        u, v = gamma + math.cos(psi), math.sin(psi)
+        return u * (v + math.sqrt(v * v - 2 * zeta))
+    psi = minimize_scalar(lambda p: -rng(p), bounds=(0.01, 3.1), method="bounded",
+                          options={"xatol": 1e-12}).x
+    return math.degrees(math.atan2(math.sin(psi), gamma + math.cos(psi)))
+
+
+#: decimals the task text asks for (None: significant digits, see 06.T3)
+DECIMALS = {"01.T1": 4, "02.T1": 2, "02.T2": 4, "02.T3": 5, "03.T1": 3, "03.T2": 4, "03.T3": 8,
+            "03.T4": 3, "04.T1": 4, "04.T3": 4, "05.T2": 6, "05.T3": 6, "06.T1": 3}
+NUMBERS = [e for e, c in tryit.CHECKS.items() if c.kind == "number"]
+
+
+def _ok(exercise, answer):
+    return feedback(exercise, answer)[0]
+
+
+# ------------------------------------------------------------------------- the tests
+def test_every_try_it_check_cell_of_the_lessons_has_a_check_and_the_reverse():
+    ids = set()
+    for path in sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb")):
+        for cell in json.loads(path.read_text(encoding="utf-8"))["cells"]:
+            src = "".join(cell["source"])
+            assert "check_answer" not in src, path.name
+            found = re.findall(r'check\("(\d\d\.T\d+)"', src)
+            if found:
+                assert re.fullmatch(r'check\("\d\d\.T\d+", name="\w+"\)', src.strip()), src
+            ids.update(found)
+    assert ids == set(tryit.CHECKS) and all(checks.core.tryit(e) for e in ids)
+    assert set(tryit.CHECKS) <= set(checks.core.CHECKS)
+
+
+@pytest.mark.parametrize("exercise", sorted(INDEPENDENT))
+def test_the_independent_answer_passes_and_so_does_it_rounded(exercise):
+    value = INDEPENDENT[exercise]()
+    assert _ok(exercise, value), (exercise, feedback(exercise, value))
+    assert _ok(exercise, round(value, DECIMALS[exercise]))
+
+
+@pytest.mark.parametrize("exercise", sorted(set(NUMBERS) - set(INDEPENDENT)))
+def test_the_reference_passes_rounded_to_the_asked_precision(exercise):
+    value = checks.core.reference(exercise)
+    if exercise == "06.T3":
+        rounded = float(f"{value:.3g}")
+    else:
+        rounded = round(value, DECIMALS[exercise])
+    assert _ok(exercise, value) and _ok(exercise, rounded), exercise
+
+
+def test_the_ones_not_solved_independently_above_agree_with_closed_forms():
+    # 05.T2: theta_1(zeta) from the series; at zeta = 0 it is Eq. 13's -(sqrt2/6)(1 + 3r/2)
+    assert _ok("05.T2", checks.core.reference("05.T2"))
+    assert feedback("05.T2", -(math.sqrt(2) / 6) * (1 + 0.75))[1].startswith("that is at zeta = 0")
+    # 02.T3: the slope quoted in lesson 02 (to 5 decimals)
+    assert _ok("02.T3", -0.10504)
+    # 06.T3: Eq. 20 literal at gamma = 1e-6 is off by about 2e-4 degrees (lesson 06, section 3)
+    assert 1e-4 < abs(checks.core.reference("06.T3")) < 1e-3
+
+
+def test_the_choices_the_function_the_pair_and_the_sympy_answer():
+    assert _ok("01.T2", _answer("01.T2")) and _ok("01.T2", str(_answer("01.T2")))
+    assert not _ok("01.T2", 90 - _answer("01.T2"))
+    eq10 = lambda th, z: 2 * (1 - z) * math.sin(th) ** 2 - 1      # noqa: E731  sin^2 = 1/(2 - 2 zeta)
+    assert _ok("01.T3", eq10)
+    g, p = sp.symbols("gamma psi")
+    assert _ok("06.T2", 2 * (g + sp.cos(p)) * sp.sin(p))
+    assert _ok("06.T2", (g + sp.cos(p)) * (sp.sin(p) + sp.sqrt(sp.sin(p) ** 2)))
+    pair = checks.core.reference("04.T2")
+    assert _ok("04.T2", pair) and _ok("04.T2", [round(x, 3) for x in pair])
+    assert _ok("04.T2", np.array(pair))
+    order = checks.core.reference("05.T1")
+    assert _ok("05.T1", order) and _ok("05.T1", float(order)) and not _ok("05.T1", order + 0.5)
+
+
+WRONG = [
+    ("01.T1", lambda: 1 - 1 / (2 * math.sin(40) ** 2), "radians"),
+    ("01.T1", lambda: 1 - 1 / (2 * math.sin(math.radians(50)) ** 2), "50 degrees"),
+    ("01.T3", lambda: (lambda th, z: math.sin(th) ** 2 - 0.5), "not zero at the optimum"),
+    ("01.T3", lambda: (lambda th, z: 0.0), "vanishes away"),
+    ("02.T1", lambda: 1 / checks.core.reference("02.T1"), "inverted"),
+    ("02.T1", lambda: 0.23570 / 0.10504, "initial slopes"),
+    ("02.T2", lambda: 1.0, "eps_D itself"),
+    ("02.T2", lambda: -checks.core.reference("02.T2"), "sign"),
+    ("02.T3", lambda: -math.sqrt(2) / 6, "linearized"),
+    ("02.T3", lambda: -1 / 8, "Cohen"),
+    ("03.T1", lambda: 1.0, "optimum angle reaches 0"),
+    ("03.T1", lambda: math.sqrt(2 - math.sqrt(2)), "printed branch"),
+    ("03.T2", lambda: 1.0, "0 or 90 degrees"),
+    ("03.T2", lambda: math.sqrt(2), "inverted"),
+    ("03.T3", lambda: 1 / math.sqrt(2), "task 2"),
+    ("03.T3", lambda: 2 - math.sqrt(2), "square root"),
+    ("03.T4", lambda: -checks.core.reference("03.T4"), "sign"),
+    ("03.T4", lambda: math.radians(checks.core.reference("03.T4")), "radians"),
+    ("04.T1", lambda: -(math.sqrt(2) / 6) * (1 + 1.5 * tryit._eq13_root()), "first order"),
+    ("04.T1", lambda: 1 / 9, "r = 0"),
+    ("04.T2", lambda: checks.core.reference("04.T2")[::-1], "swapped"),
+    ("04.T2", lambda: [x / 2 for x in checks.core.reference("04.T2")], "beta = r alpha"),
+    ("04.T3", lambda: math.radians(checks.core.reference("04.T3")), "radians"),
+    ("04.T3", lambda: checks.core.reference("04.T3") + 1.0, "not yet"),
+    ("05.T1", lambda: checks.core.reference("05.T1") - 1, "too low"),
+    ("05.T1", lambda: checks.core.reference("05.T1") + 2, "a lower one"),
+    ("05.T2", lambda: math.degrees(checks.core.reference("05.T2")), "degrees"),
+    ("05.T2", lambda: math.atan(math.sqrt(10) / 4), "theta_0"),
+    ("05.T3", lambda: 1 / checks.core.reference("05.T3"), "inverted"),
+    ("05.T3", lambda: -checks.core.reference("05.T3"), "sign"),
+    ("06.T1", lambda: brentq(lambda g: _runup_theta_deg(g, 0.0) - 20.0, 1.0, 10.0, xtol=1e-10), "zeta = 0"),
+    ("06.T1", lambda: checks.core.reference("06.T1") * 2, "factor of 2"),
+    ("06.T2", lambda: (sp.Symbol("gamma") + sp.cos(sp.Symbol("psi"))) * sp.sin(sp.Symbol("psi")), "factor of 2"),
+    ("06.T2", lambda: sp.Symbol("g") * sp.sin(sp.Symbol("psi")), "symbols"),
+    ("06.T3", lambda: -checks.core.reference("06.T3"), "sign"),
+    ("06.T3", lambda: math.radians(checks.core.reference("06.T3")), "radians"),
+]
+
+
+@pytest.mark.parametrize("exercise, wrong, words", WRONG, ids=[f"{e}-{w}" for e, _, w in WRONG])
+def test_a_typical_mistake_gets_its_hint(exercise, wrong, words):
+    ok, hint = feedback(exercise, wrong())
+    assert not ok and words in hint, (exercise, hint)
+
+
+def test_each_try_it_has_two_typical_mistakes_tested():
+    assert {e for e, _, _ in WRONG} >= set(tryit.CHECKS) - {"01.T2"}
+
+
+@pytest.mark.parametrize("exercise", sorted(tryit.CHECKS))
+@pytest.mark.parametrize("answer", [None, "forty", object(), [1.0, 2.0, 3.0], {"a": 1}, True])
+def test_none_and_a_wrong_type_get_a_one_line_hint(exercise, answer, capsys):
+    verdict = eval(f'check("{exercise}", name="answer")', {"check": check, "answer": answer})
+    text = repr(verdict)
+    assert not verdict and "\n" not in text and "Traceback" not in text, text
+    if answer is None:
+        assert "not answered yet" in text
+    assert capsys.readouterr().out == ""
+
+
+def test_a_missing_answer_variable_is_not_answered_yet():
+    verdict = eval('check("03.T1", name="answer_1")', {"check": check})
+    assert "not answered yet" in repr(verdict) and "NotImplementedError" not in repr(verdict)
+
+
+def test_try_it_ids_are_not_graded_exercises():
+    from projlib.course.grading import notebook
+    for e in tryit.CHECKS:
+        line = f'check("{e}", name="answer_1")'
+        assert not notebook.CHECK_LINE.search(line) and not notebook.STUDENT_CHECK.search(line)
+        assert not re.fullmatch(r"\d\d\.\d+", e) and e[:2].isdigit()
+    assert not any(checks.core.tryit(e) for e in checks.core.CHECKS if re.fullmatch(r"\d\d\.\d+", e))
