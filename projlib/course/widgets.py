@@ -37,6 +37,11 @@ from functools import lru_cache
 
 import ipywidgets as widgets
 import numpy as np
+from matplotlib import rcParams
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.ticker import AutoLocator, FixedLocator
+from matplotlib.transforms import Bbox
+from PIL import Image
 
 from ..errors import ParameterError, ProjlibError
 from ..flight import flight_range
@@ -130,17 +135,85 @@ PNG_COMPRESSION = 1
 
 
 def render_png(fig, dpi=WIDGET_DPI, compress_level=PNG_COMPRESSION):
-    """The figure as PNG bytes (what the explorer displays)."""
+    """The figure as PNG bytes (what the explorer displays).
+
+    At the figure's own dpi the figure is drawn once on its own Agg canvas (kept on the
+    figure) and its pixels encoded by Pillow, opaque RGB (the figures are opaque): the same
+    pixels as ``savefig`` without its second canvas and metadata.  Other dpi: ``savefig``.
+    """
+    if dpi != fig.dpi:
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=dpi, pil_kwargs={"compress_level": compress_level})
+        return buf.getvalue()
+    return encode_png(draw_figure(fig), compress_level)
+
+
+def draw_figure(fig):
+    """Draw ``fig`` on its Agg canvas; returns the pixels (height x width x 4, uint8)."""
+    if not isinstance(fig.canvas, FigureCanvasAgg):
+        FigureCanvasAgg(fig)
+    fig.canvas.draw()
+    return np.asarray(fig.canvas.buffer_rgba())
+
+
+def encode_png(rgba, compress_level=PNG_COMPRESSION):
+    """PNG bytes of opaque pixels (the alpha channel dropped)."""
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi, pil_kwargs={"compress_level": compress_level})
+    Image.fromarray(np.ascontiguousarray(rgba[..., :3])).save(
+        buf, format="png", compress_level=compress_level)
     return buf.getvalue()
 
 
 def _two_axes(fig, name, ratios=(1.2, 1.0)):
+    """The two axes of an explorer's figure: the figure's own when it already has them in this
+    layout (emptied by :func:`reset_axes`: keeping the axes keeps their ticks, which a
+    ``fig.clear()`` and new subplots would rebuild on every change), else new ones."""
     fig = new_figure(name) if fig is None else fig
+    layout = ("two axes", tuple(ratios))
+    if getattr(fig, "explorer_layout", None) == layout and len(fig.axes) == 2:
+        for ax in fig.axes:
+            reset_axes(ax)
+        return fig, tuple(fig.axes)
     fig.clear()
     axes = fig.subplots(1, 2, gridspec_kw={"width_ratios": list(ratios), **_MARGINS})
+    fig.explorer_layout = layout
     return fig, axes
+
+
+def reset_axes(ax):
+    """Empty ``ax`` for the next picture: its artists, legend, titles, labels, fixed ticks,
+    log scales, aspect and data limits go; the axes, its spines and its tick objects stay."""
+    for art in (*ax.lines, *ax.collections, *ax.patches, *ax.texts, *ax.images, *ax.artists):
+        art.remove()
+    if ax.get_legend() is not None:
+        ax.get_legend().remove()
+    for loc in ("left", "center", "right"):
+        ax.set_title("", loc=loc)
+    ax.set_xlabel("")
+    ax.set_ylabel("")
+    for axis, get_scale, set_scale in ((ax.xaxis, ax.get_xscale, ax.set_xscale),
+                                       (ax.yaxis, ax.get_yscale, ax.set_yscale)):
+        if get_scale() != "linear":
+            set_scale("linear")
+        if isinstance(axis.get_major_locator(), FixedLocator):
+            axis.set_major_locator(AutoLocator())
+    ax.set_aspect("auto")
+    ax.set_position(ax.get_position(original=True), which="active")
+    ax.set_axis_on()
+    ax.dataLim.set_points(Bbox.null().get_points())
+    ax.ignore_existing_data_limits = True
+    ax.set_autoscale_on(True)
+
+
+def _title(ax, text, fontsize=10, **kwargs):
+    """``ax.set_title`` at the place matplotlib would choose (y = 1, the default pad) without
+    asking it to measure every tick label for that on each draw; the colour is reset."""
+    return ax.set_title(text, fontsize=fontsize, y=1.0, color=kwargs.pop("color", _TITLE_COLOUR),
+                        **kwargs)
+
+
+_TITLE_COLOUR = (rcParams["text.color"] if rcParams["axes.titlecolor"] == "auto"
+                 else rcParams["axes.titlecolor"])
 
 
 def _message(ax, text):
@@ -192,7 +265,7 @@ def update_vacuum(fig=None, *, theta_deg=30.0, zeta=0.0):
     draw_trajectories(ax_t, drawn, zeta, opt, best)
     _fit_flights(ax_t, [tr for _, tr in drawn + ((0.0, best),) if tr is not None
                         and not isinstance(tr, str)], zeta)
-    ax_t.set_title("flights", fontsize=10)
+    _title(ax_t, "flights", fontsize=10)
     got = drawn[0][1]
     message = "" if not isinstance(got, str) else got
     rng = None if message else got.range
@@ -219,7 +292,7 @@ def update_vacuum(fig=None, *, theta_deg=30.0, zeta=0.0):
     ax_r.set_ylabel(r"range $L$ (units of $q_i^2/g$)")
     ax_r.legend(fontsize=LEGEND_SIZE, loc="lower center")
     ax_r.grid(alpha=0.3)
-    ax_r.set_title("range against angle", fontsize=10)
+    _title(ax_r, "range against angle", fontsize=10)
     loss = None if rng is None else 100.0 * (1.0 - rng / max_range)
     alt = _fig_title(fig, f"Vacuum, landing height ζ = {zeta:g}: the best angle is "
                     rf"{math.degrees(theta_opt):.1f}{DEG} (Eq. 10)")
@@ -281,7 +354,7 @@ def update_drag(fig=None, *, eps_d=0.5, model="quadratic"):
     draw_trajectories(ax_t, drawn, 0.0, opt, best)
     _fit_flights(ax_t, [tr for _, tr in drawn + ((0.0, best),) if tr is not None
                         and not isinstance(tr, str)])
-    ax_t.set_title("flights", fontsize=10)
+    _title(ax_t, "flights", fontsize=10)
     message = opt if isinstance(opt, str) else ""
     e, eq13, cohen, pts, lin, quad = _drag_curves()
     sel_lin = model == "linear"
@@ -307,7 +380,7 @@ def update_drag(fig=None, *, eps_d=0.5, model="quadratic"):
     ax_o.set_ylabel(THETA_OPT_LABEL)
     ax_o.legend(fontsize=LEGEND_SIZE, loc="lower left")
     ax_o.grid(alpha=0.3)
-    ax_o.set_title("optimum angle against drag", fontsize=10)
+    _title(ax_o, "optimum angle against drag", fontsize=10)
     name = "quadratic law" if model == "quadratic" else "linearized model"
     alt = _fig_title(fig, rf"Drag alone ({name}), $\varepsilon_D$ = {eps_d:g}: "
                + (f"{T_OPT} = {opt.theta_deg:.2f}{DEG}" if not message
@@ -378,11 +451,11 @@ def update_lift(fig=None, *, beta=0.5):
     ax_r.axhline(0, color="0.3", lw=0.6)
     ax_r.legend(fontsize=LEGEND_SIZE, loc="lower left")
     ax_r.grid(alpha=0.3)
-    ax_r.set_title("range against angle: how flat is the top?", fontsize=10)
+    _title(ax_r, "range against angle: how flat is the top?", fontsize=10)
     model = LinearAero(alpha=0.0, beta=beta)
     drawn = flights(model, tuple(np.radians(LIFT_ANGLES_DEG)))
     draw_trajectories(ax_t, drawn)
-    ax_t.set_title("flights (lift alone)", fontsize=10)
+    _title(ax_t, "flights (lift alone)", fontsize=10)
     looping = [math.degrees(th) for th, tr in drawn
                if not isinstance(tr, str) and float(np.min(tr.u)) < 0.0]
     message, note = "", ""
@@ -403,7 +476,7 @@ def update_lift(fig=None, *, beta=0.5):
     _fit_flights(ax_t, [tr for _, tr in drawn if not isinstance(tr, str)] + [best])
     ax_t.legend(fontsize=LEGEND_SIZE, loc="upper right", framealpha=0.85)
     if looping:
-        ax_t.set_title("flights (lift alone); loops backwards: "
+        _title(ax_t, "flights (lift alone); loops backwards: "
                        + ", ".join(f"{a:.0f}{DEG}" for a in looping), fontsize=10,
                        color=OKABE_ITO["vermillion"])
     alt = _fig_title(fig, f"Lift alone, β = {beta:g}: {T_OPT} = "
@@ -500,7 +573,7 @@ def update_combined(fig=None, *, alpha=0.3, r=1.0):
     ax_o.set_ylabel(THETA_OPT_LABEL)
     ax_o.legend(fontsize=LEGEND_SIZE, loc="lower left")
     ax_o.grid(alpha=0.3)
-    ax_o.set_title("optimum angle: Eq. 13 against numerical", fontsize=10)
+    _title(ax_o, "optimum angle: Eq. 13 against numerical", fontsize=10)
     # range against angle at the current point
     x, L = range_curve_deg(model, 0.0, 91)
     ax_r.plot(x, L, "-", color=PALETTE[2], lw=1.8, label=r"range $L(\theta)$",
@@ -526,7 +599,7 @@ def update_combined(fig=None, *, alpha=0.3, r=1.0):
     ax_r.set_ylabel(r"range $L$ (units of $q_i^2/g$)")
     ax_r.legend(fontsize=LEGEND_SIZE, loc="lower center")
     ax_r.grid(alpha=0.3)
-    ax_r.set_title(f"range at α = {alpha:g}, β = {beta:.3g}", fontsize=10)
+    _title(ax_r, f"range at α = {alpha:g}, β = {beta:.3g}", fontsize=10)
     alt = _fig_title(fig, f"Drag and lift, α = {alpha:g}, r = {r:g}: Eq. 13 gives "
                     rf"{eq13:.2f}{DEG}" + (rf", the numerical optimum is {opt.theta_deg:.2f}{DEG}"
                                            if opt is not None else ""))
@@ -594,7 +667,7 @@ def update_perturbation(fig=None, *, order=2, alpha=0.5, r=0.0):
     ax_o.set_ylabel(THETA_OPT_LABEL)
     ax_o.legend(fontsize=LEGEND_SIZE, loc="lower left")
     ax_o.grid(alpha=0.3)
-    ax_o.set_title(f"{T_OPT} series in α, r = {r:g}", fontsize=10)
+    _title(ax_o, f"{T_OPT} series in α, r = {r:g}", fontsize=10)
     errors = {}
     if numerical is not None:
         for k in range(order + 1):
@@ -612,7 +685,7 @@ def update_perturbation(fig=None, *, order=2, alpha=0.5, r=0.0):
     ax_e.set_xlabel("order of the series")
     ax_e.set_ylabel(r"|series $-$ numerical| (degrees)")
     ax_e.grid(alpha=0.3)
-    ax_e.set_title(f"error at α = {alpha:g}", fontsize=10)
+    _title(ax_e, f"error at α = {alpha:g}", fontsize=10)
     alt = _fig_title(fig, f"Perturbation series, order {order}, α = {alpha:g}, r = {r:g}: "
                     rf"{series:.3f}{DEG}"
                + (rf" vs numerical {numerical:.3f}{DEG}" if numerical is not None else ""))
@@ -657,7 +730,7 @@ def update_runup(fig=None, *, gamma=0.6, zeta=-0.3):
     ax_v.set_xlim(-0.15, max(tri["u"], gamma + 1.15) + 0.15)
     ax_v.set_ylim(-0.25, 1.15)
     ax_v.set_axis_off()
-    ax_v.set_title(f"velocity triangle at the optimum: ψ = {opt.psi_deg:.1f}{DEG}, "
+    _title(ax_v, f"velocity triangle at the optimum: ψ = {opt.psi_deg:.1f}{DEG}, "
                    f"θ = {opt.theta_deg:.1f}{DEG}, qᵢ = {opt.speed:.3f} w",
                    fontsize=9.5)
     g, psi, theta = _runup_curves(round(float(zeta), 12))
@@ -680,7 +753,7 @@ def update_runup(fig=None, *, gamma=0.6, zeta=-0.3):
     ax_g.set_ylabel("optimum angle (degrees)")
     ax_g.legend(fontsize=LEGEND_SIZE, loc="center right")
     ax_g.grid(alpha=0.3)
-    ax_g.set_title(f"optimum angles against run-up, ζ = {zeta:g} (units of w²/g)",
+    _title(ax_g, f"optimum angles against run-up, ζ = {zeta:g} (units of w²/g)",
                    fontsize=9.5)
     alt = _fig_title(fig, f"Run-up γ = {gamma:g}, ζ = {zeta:g}: project at "
                     f"ψ = {opt.psi_deg:.1f}{DEG}, leaving at θ = "
