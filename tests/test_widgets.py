@@ -149,7 +149,7 @@ def test_builder_returns_a_vbox_with_a_picture_before_any_interaction(explorers,
         w = ex.controls[c.name]
         assert w.value == c.default           # a copy of the default
         if c.kind != "toggle":
-            assert (w.min, w.max) == (c.min, c.max) and w.continuous_update is False
+            assert (w.min, w.max) == (c.min, c.max) and w.continuous_update is True
     # The alt text is in the HTML line; a tooltip on an Image breaks its browser view.
     assert ex.image.tooltip is None
     assert ex.alt and f"Picture: {ex.alt}" in html.unescape(ex.text.value)

@@ -12,6 +12,7 @@
 Physics comes from :mod:`projlib.sports`; this module only draws.
 """
 import math
+import time
 from functools import lru_cache
 
 import ipywidgets as widgets
@@ -25,7 +26,15 @@ from ..optimum import optimum_angle
 from ..paper import runup
 from . import curves
 from .plotting import LEGEND_SIZE, OKABE_ITO, CourseFigure
-from .widgets import VISUALLY_HIDDEN, SavedView, html, render_png
+from .widgets import (
+    PICTURE_CACHE,
+    VISUALLY_HIDDEN,
+    SavedView,
+    draw_figure,
+    encode_png,
+    html,
+    two_axes,
+)
 
 __all__ = [
     "MEASURED_HEADER",
@@ -41,6 +50,7 @@ __all__ = [
 
 _BLUE, _RED, _GREY = OKABE_ITO["blue"], OKABE_ITO["vermillion"], "0.45"
 _DPI = 90
+_MARGINS = {"left": 0.07, "right": 0.98, "bottom": 0.13, "top": 0.84, "wspace": 0.25}
 
 
 def _map_points(air=None):
@@ -264,10 +274,7 @@ def update_sports(fig=None, *, sport="baseball (batted)", speed=None, altitude=0
         spin = 0.0
     air = sports.Air(altitude=altitude)
     fig = CourseFigure(figsize=(10.0, 4.2), dpi=_DPI) if fig is None else fig
-    fig.clear()
-    ax1, ax2 = fig.subplots(1, 2, gridspec_kw={"width_ratios": (1.25, 1.0), "left": 0.07,
-                                                "right": 0.98, "bottom": 0.13, "top": 0.84,
-                                                "wspace": 0.25})
+    ax1, ax2 = two_axes(fig, (1.25, 1.0), _MARGINS)
     d_kw = {"air": air, "spin": spin, "release_height": h}
     result = {"sport": sport, "speed": speed, "altitude": altitude, "density": air.density,
               "release_height": h, "spin": spin, "message": None}
@@ -344,13 +351,13 @@ class SportsExplorer(SavedView, widgets.VBox):
         for name, label, lo, hi, step, fmt in SPORTS_CONTROLS:
             self.controls[name] = widgets.FloatSlider(
                 min=lo, max=hi, step=step, description=label, readout_format=fmt,
-                continuous_update=False, style={"description_width": "initial"},
+                continuous_update=True, style={"description_width": "initial"},
                 layout=widgets.Layout(width="340px"))
         self.figure = CourseFigure(figsize=(10.0, 4.2), dpi=_DPI)
         self.image = widgets.Image(format="png", layout=widgets.Layout(
             width="100%", max_width="900px", height="auto"))
         self.text = widgets.HTML()
-        self.result = {}
+        self.result, self.timings, self._pictures = {}, {}, {}
         self._quiet = False
         box = widgets.HBox([self.sport, *self.controls.values()],
                            layout=widgets.Layout(flex_flow="row wrap"))
@@ -377,9 +384,25 @@ class SportsExplorer(SavedView, widgets.VBox):
         return {"sport": self.sport.value, **{k: w.value for k, w in self.controls.items()}}
 
     def refresh(self):
-        """Redraw for the current values; returns the numbers shown."""
-        self.result = update_sports(self.figure, **self.values())
-        self.image.value = render_png(self.figure, dpi=_DPI)
+        """Redraw for the current values (or take the picture of a recent state from the
+        cache); returns the numbers shown.  ``timings``: seconds of update, draw, encode."""
+        state = tuple(self.values().items())
+        if state in self._pictures:
+            self._pictures[state] = self._pictures.pop(state)
+            self.timings = {"cached": True}
+        else:
+            t0 = time.perf_counter()
+            result = update_sports(self.figure, **dict(state))
+            t1 = time.perf_counter()
+            pixels = draw_figure(self.figure)
+            t2 = time.perf_counter()
+            png = encode_png(pixels)
+            self.timings = {"cached": False, "update": t1 - t0, "draw": t2 - t1,
+                            "encode": time.perf_counter() - t2, "bytes": len(png)}
+            self._pictures[state] = (result, png)
+            while len(self._pictures) > PICTURE_CACHE:
+                self._pictures.pop(next(iter(self._pictures)))
+        self.result, self.image.value = self._pictures[state]
         line = _summary(self.result)
         self.alt = f"Flights of the {self.sport.value} in metres: {line}"
         self.text.value = (f"<div style='font-size:0.95em; line-height:1.5'>"

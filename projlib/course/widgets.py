@@ -10,8 +10,14 @@ Each explorer has two halves:
   ipywidgets ``VBox`` of sliders, the picture (a PNG in a ``widgets.Image``,
   no ipympl needed) and the numbers as text.  The picture is drawn once at
   build time, so a sensible figure shows before anyone touches a control.
-  Sliders use ``continuous_update=False``: the figure is redrawn when a
-  slider is released.
+  Sliders use ``continuous_update=True``: the picture follows a drag.  The
+  kernel draws each change before it answers, and the browser's widget
+  manager keeps at most one change in flight per control and merges the
+  ones that arrive meanwhile into one (ipywidgets' message throttle), so
+  the latest value wins and no queue builds up; the picture after a
+  release shows the released value.  The figure and its axes are built
+  once and kept (:func:`reset_axes`), and each explorer keeps the pictures
+  of its last :data:`PICTURE_CACHE` states.
 
 =====================  =========  ==============================================
 builder                lesson     controls (:data:`SPECS`)
@@ -32,6 +38,7 @@ exist are ``None``.
 import base64
 import io
 import math
+import time
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -75,6 +82,8 @@ __all__ = [
 
 #: Resolution of the explorers' pictures (dots per inch).
 WIDGET_DPI = 90
+#: How many states' pictures each explorer keeps (a drag back, a toggle back: no redraw).
+PICTURE_CACHE = 64
 #: Width of every control; the controls sit in a grid of columns this wide.
 CONTROL_WIDTH = "340px"
 
@@ -109,7 +118,7 @@ class Control:
         cls = widgets.IntSlider if self.kind == "int" else widgets.FloatSlider
         kwargs = {} if self.kind == "int" else {"readout_format": self.readout}
         return cls(min=self.min, max=self.max, step=self.step, value=self.default,
-                   description=self.label, continuous_update=False, tooltip=self.help,
+                   description=self.label, continuous_update=True, tooltip=self.help,
                    style=style, layout=layout, **kwargs)
 
 
@@ -165,19 +174,23 @@ def encode_png(rgba, compress_level=PNG_COMPRESSION):
 
 
 def _two_axes(fig, name, ratios=(1.2, 1.0)):
-    """The two axes of an explorer's figure: the figure's own when it already has them in this
+    fig = new_figure(name) if fig is None else fig
+    return fig, two_axes(fig, ratios, _MARGINS)
+
+
+def two_axes(fig, ratios, margins):
+    """Two axes side by side on ``fig``: the figure's own when it already has them in this
     layout (emptied by :func:`reset_axes`: keeping the axes keeps their ticks, which a
     ``fig.clear()`` and new subplots would rebuild on every change), else new ones."""
-    fig = new_figure(name) if fig is None else fig
-    layout = ("two axes", tuple(ratios))
+    layout = ("two axes", tuple(ratios), tuple(sorted(margins.items())))
     if getattr(fig, "explorer_layout", None) == layout and len(fig.axes) == 2:
         for ax in fig.axes:
             reset_axes(ax)
-        return fig, tuple(fig.axes)
+        return tuple(fig.axes)
     fig.clear()
-    axes = fig.subplots(1, 2, gridspec_kw={"width_ratios": list(ratios), **_MARGINS})
+    axes = fig.subplots(1, 2, gridspec_kw={"width_ratios": list(ratios), **margins})
     fig.explorer_layout = layout
-    return fig, axes
+    return tuple(axes)
 
 
 def reset_axes(ax):
@@ -833,7 +846,7 @@ class Explorer(SavedView, widgets.VBox):
         self.image = widgets.Image(format="png", layout=widgets.Layout(
             width="100%", max_width=f"{width}px", height="auto"))
         self.text = widgets.HTML()
-        self.result = {}
+        self.result, self.timings, self._pictures = {}, {}, {}
         rows = list(self.controls.values())
         cells = [self._cell(c, label_width) for c in self.spec.controls]
         box = widgets.GridBox(cells, layout=widgets.Layout(
@@ -858,13 +871,7 @@ class Explorer(SavedView, widgets.VBox):
 
     def refresh(self):
         """Recompute and redraw for the current control values; returns the summary."""
-        try:
-            self.result = self.update_function(self.figure, **self.values())
-        except ProjlibError as exc:      # unexpected: show it rather than a stale picture
-            self.figure.clear()
-            _message(self.figure.add_subplot(), f"{type(exc).__name__}: {exc}")
-            self.result = {"message": str(exc)}
-        self.image.value = render_png(self.figure)
+        self.result, self.image.value = self.picture(tuple(self.values().items()))
         # The picture's alt text goes into the HTML line, hidden from sight but read by screen
         # readers: setting ``tooltip`` on an ``Image`` breaks its browser view (ipywidgets 8.1:
         # "Failed to create view for 'ImageView' ... updateTooltip").
@@ -877,6 +884,32 @@ class Explorer(SavedView, widgets.VBox):
                            f"<span style='{VISUALLY_HIDDEN}'>Picture: {html(self.alt)}. </span>"
                            f"{html(line)}</div>")
         return self.result
+
+    def picture(self, state):
+        """(summary, PNG bytes) for ``state`` (control name, value) pairs: from the cache of
+        the last :data:`PICTURE_CACHE` states, else drawn (``timings`` says how long each
+        step took, in seconds: update, draw, encode, and the PNG's size in bytes)."""
+        if state in self._pictures:
+            self._pictures[state] = self._pictures.pop(state)     # most recently used last
+            self.timings = {"cached": True}
+            return self._pictures[state]
+        t0 = time.perf_counter()
+        try:
+            result = self.update_function(self.figure, **dict(state))
+        except ProjlibError as exc:      # unexpected: show it rather than a stale picture
+            self.figure.clear()
+            _message(self.figure.add_subplot(), f"{type(exc).__name__}: {exc}")
+            result = {"message": str(exc)}
+        t1 = time.perf_counter()
+        pixels = draw_figure(self.figure)
+        t2 = time.perf_counter()
+        png = encode_png(pixels)
+        self.timings = {"cached": False, "update": t1 - t0, "draw": t2 - t1,
+                        "encode": time.perf_counter() - t2, "bytes": len(png)}
+        self._pictures[state] = (result, png)
+        while len(self._pictures) > PICTURE_CACHE:
+            self._pictures.pop(next(iter(self._pictures)))
+        return result, png
 
     def _on_change(self, change):
         self.refresh()
