@@ -14,7 +14,16 @@ undone at a time (the explorers' caches emptied before each call; zlib level 6 i
 and the way a student would draw the same picture (a new figure each call, saved as
 ``%matplotlib inline`` does: ``bbox_inches="tight"``, default PNG compression).
 
-Run: ``.venv/bin/python benchmarks/widgets_bench.py [--calls 20] [--no-figures] [--levers]``
+With ``--split [BEFORE]``, each explorer (01-07) is timed before and after the change that
+keeps the figures (``BEFORE``: a directory holding a copy of the package renamed
+``projlib_old``, or a git revision, default ``HEAD`` of the file's history before it: see
+``--help``), the two interleaved state by state in the same run: the update (physics and
+drawing commands), the Agg draw, the PNG encoding and the bytes sent to the browser; before,
+``savefig`` draws and encodes in one call (shown as draw + encode).  The same sweep again
+through the explorer's picture cache (a drag back over the same values) is the last column.
+
+Run: ``.venv/bin/python benchmarks/widgets_bench.py [--calls 20] [--no-figures] [--levers]
+[--split [DIR_OR_REV]]``
 """
 import argparse
 import os
@@ -115,6 +124,112 @@ def bench_levers(calls):
     return rows
 
 
+def _old_package(before):
+    """Import the earlier package (``projlib_old``) from a directory or a git revision."""
+    import importlib
+    import shutil
+    if not os.path.isdir(before):
+        tmp = tempfile.mkdtemp(prefix="projlib-before-")
+        root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        archive = subprocess.run(["git", "-C", root, "archive", before, "projlib"],
+                                 capture_output=True, check=True).stdout
+        subprocess.run(["tar", "-x", "-C", tmp], input=archive, check=True)
+        shutil.move(os.path.join(tmp, "projlib"), os.path.join(tmp, "projlib_old"))
+        before = tmp
+    sys.path.insert(0, before)
+    return (importlib.import_module("projlib_old.course.widgets"),
+            importlib.import_module("projlib_old.course.sports_widgets"))
+
+
+def _split_cases(calls):
+    """(name, states, old update + render, new explorer) per explorer, 07 included."""
+    from projlib import sports
+    from projlib.course import sports_widgets as S
+    from projlib.course import widgets as W
+    cases = []
+    for name, spec in W.SPECS.items():
+        default = {c.name: c.default for c in spec.controls}
+        states = [{**default, spec.controls[0].name: v} for v in sweep(spec.controls[0], calls)]
+        cases.append((f"{spec.lesson} {name}", states, name, W.BUILDERS[name]()))
+    sport = "baseball (batted)"
+    p = sports.PRESETS[sport]
+    base = {"sport": sport, "speed": p.speed, "altitude": 0.0,
+            "release_height": p.release_height, "spin": p.spin_rpm}
+    speeds = [round(20.0 + 40.0 * k / (calls - 1), 1) for k in range(calls)]
+    cases.append(("07 sports", [{**base, "speed": v} for v in speeds], None, S.SportsExplorer()))
+    return cases
+
+
+def _time_old(OW, OS, name, fig, st):
+    t0 = time.perf_counter()
+    if name is None:
+        OS.update_sports(fig, **st)
+    else:
+        OW.UPDATES[name](fig, **st)
+    t1 = time.perf_counter()
+    png = OW.render_png(fig)
+    return {"update": t1 - t0, "draw + encode": time.perf_counter() - t1, "bytes": len(png)}
+
+
+def _time_new(explorer, st):
+    if hasattr(explorer, "picture"):
+        explorer.picture(tuple(st.items()))
+    else:
+        _set(explorer, st)
+    return dict(explorer.timings)
+
+
+def _set(explorer, st):
+    """The lesson-07 explorer: set its controls quietly, then refresh (as a change does)."""
+    explorer._quiet = True
+    for k, v in st.items():
+        (explorer.sport if k == "sport" else explorer.controls[k]).value = v
+    explorer._quiet = False
+    explorer.refresh()
+
+
+def bench_split(calls, before):
+    """Median ms per step, before and after, interleaved state by state."""
+    from projlib.course.plotting import CourseFigure
+    OW, OS = _old_package(before)
+    rows = []
+    for label, states, name, explorer in _split_cases(calls):
+        fig = OW.new_figure(name) if name else CourseFigure(figsize=(10.0, 4.2), dpi=90)
+        explorer._pictures.clear()
+        old, new = [], []
+        for k, st in enumerate(states):
+            if k % 2:                                       # alternate who goes first
+                new.append(_time_new(explorer, st))
+            old.append(_time_old(OW, OS, name, fig, st))
+            if not k % 2:
+                new.append(_time_new(explorer, st))
+        cached = [_time_new(explorer, st) for st in states]
+        rows.append((label, old, new, cached))
+    return rows
+
+
+def _ms(samples, key):
+    return 1e3 * statistics.median(s[key] for s in samples if not s.get("cached"))
+
+
+def print_split(rows):
+    print()
+    print("update cost split, median ms per change (before: savefig draws and encodes at once)")
+    print(f"{'explorer':16s}{'before upd':>11s}{'draw+enc':>9s}{'total':>8s}{'KB':>6s} |"
+          f"{'after upd':>10s}{'draw':>7s}{'encode':>7s}{'total':>8s}{'KB':>6s}"
+          f"{'x faster':>9s}{'cached':>7s}")
+    for label, old, new, cached in rows:
+        before = [s["update"] + s["draw + encode"] for s in old]
+        after = [s["update"] + s["draw"] + s["encode"] for s in new if not s["cached"]]
+        b, a = 1e3 * statistics.median(before), 1e3 * statistics.median(after)
+        hits = sum(s["cached"] for s in cached)
+        print(f"{label:16s}{_ms(old, 'update'):11.1f}{_ms(old, 'draw + encode'):9.1f}{b:8.1f}"
+              f"{statistics.median(s['bytes'] for s in old) / 1e3:6.0f} |"
+              f"{_ms(new, 'update'):10.1f}{_ms(new, 'draw'):7.1f}{_ms(new, 'encode'):7.1f}"
+              f"{a:8.1f}{statistics.median(s['bytes'] for s in new if not s['cached']) / 1e3:6.0f}"
+              f"{b / a:8.1f}x{hits:4d}/{len(cached)}")
+
+
 def bench_figures():
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
@@ -132,6 +247,11 @@ def main(argv=None):
     parser.add_argument("--calls", type=int, default=20, help="update calls per explorer")
     parser.add_argument("--levers", action="store_true",
                         help="also time each latency lever undone, and the student's way")
+    parser.add_argument("--split", nargs="?", const="HEAD~2", default=None,
+                        metavar="DIR_OR_REV",
+                        help="before/after split (compute/draw/encode/bytes), interleaved; "
+                             "the earlier package: a directory with projlib_old/ or a git "
+                             "revision (default HEAD~2)")
     parser.add_argument("--no-figures", action="store_true",
                         help="skip timing python -m projlib figures")
     args = parser.parse_args(argv)
@@ -157,6 +277,8 @@ def main(argv=None):
         for name, out in rows:
             print(f"{name:13s}" + "".join(f"{out[x]:13.0f}" for x in labels)
                   + f"{out['student'] / out['all levers']:13.1f}x")
+    if args.split:
+        print_split(bench_split(args.calls, args.split))
     if not args.no_figures:
         wall, files = bench_figures()
         good = wall <= FIGURES_TARGET_S
