@@ -64,8 +64,10 @@ class Server:
     def __init__(self, argv, port, home, ready_path, log):
         self.port, self.log = port, log
         settings = Path(home) / ".jupyter" / "lab" / "user-settings"
+        # the kernels import this tree's projlib (not an installed copy of another checkout)
+        path = os.pathsep.join([str(ROOT)] + [p for p in [os.environ.get("PYTHONPATH")] if p])
         env = dict(os.environ, HOME=str(home), MPLBACKEND="Agg", PYTHONUNBUFFERED="1",
-                   JUPYTERLAB_SETTINGS_DIR=str(settings))
+                   JUPYTERLAB_SETTINGS_DIR=str(settings), PYTHONPATH=path)
         for name in ("JUPYTER_CONFIG_DIR", "JUPYTER_DATA_DIR", "JUPYTER_RUNTIME_DIR"):
             env.pop(name, None)
         self.proc = subprocess.Popen(argv, env=env, stdout=log, stderr=subprocess.STDOUT,
@@ -186,11 +188,52 @@ def latency():
     return LATENCY
 
 
-def summarise(log):
+#: The latency goals (issue 21): release to picture, median and worst, per explorer.
+GOAL_MEDIAN_MS, GOAL_WORST_MS = 200.0, 500.0
+
+
+def _noise(values):
+    """About two standard errors of the median: 2 x 1.253 x 1.4826 x MAD / sqrt(n)."""
     import statistics
-    return [{"explorer": name, "n": len(s),
-             "median_ms": round(statistics.median(x["ms"] for x in s), 1),
-             "worst_ms": round(max(x["ms"] for x in s), 1)} for name, s in log.items() if s]
+    med = statistics.median(values)
+    mad = statistics.median(abs(v - med) for v in values)
+    return 2 * 1.253 * 1.4826 * mad / len(values) ** 0.5
+
+
+def latency_rows(log):
+    """One row per measured explorer (kind "explorer", "drag" or "baseline")."""
+    import statistics
+    rows = []
+    for name, s in log.items():
+        if not s:
+            continue
+        ms = [x["ms"] for x in s]
+        kind = "baseline" if name.startswith("baseline") else (
+            "drag" if name.endswith(" drag") else "explorer")
+        row = {"explorer": name, "kind": kind, "n": len(s),
+               "median_ms": round(statistics.median(ms), 1), "worst_ms": round(max(ms), 1),
+               "noise_ms": round(_noise(ms), 1)}
+        rates = [x["pictures_per_s"] for x in s if "pictures_per_s" in x]
+        if rates:
+            row["pictures_per_s"] = min(rates)
+        rows.append(row)
+    return rows
+
+
+summarise = latency_rows
+
+
+def _verdict(r, baseline):
+    if r["kind"] == "drag":
+        return f"{r.get('pictures_per_s', 0):.1f} pictures/s while dragging (min)"
+    if r["kind"] == "baseline":
+        return "the student's way"
+    ok = r["median_ms"] <= GOAL_MEDIAN_MS and r["worst_ms"] <= GOAL_WORST_MS
+    over = r["median_ms"] > GOAL_MEDIAN_MS + r["noise_ms"]
+    speed = f", {baseline / r['median_ms']:.1f}x faster than baseline" if baseline and \
+        r["median_ms"] else ""
+    return ("ok" if ok else "SLOW (median over goal + noise)" if over else
+            "over a goal, within noise or worst only") + speed
 
 
 def pytest_terminal_summary(terminalreporter, exitstatus, config):
@@ -198,11 +241,15 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
         return
     out = SHOTS_DIR[0] if SHOTS_DIR else Path(tempfile.gettempdir())
     path = Path(os.environ.get("PROJLIB_LATENCY_JSON") or out / "projlib-latency.json")
-    rows = summarise(LATENCY)
+    rows = latency_rows(LATENCY)
     path.write_text(json.dumps({"explorers": rows, "samples": LATENCY}, indent=1))
+    baseline = next((r["median_ms"] for r in rows if r["kind"] == "baseline"), None)
     tr = terminalreporter
-    tr.section("explorer latency: control release to new picture (ms)")
-    tr.write_line(f"{'explorer':<34}{'n':>4}{'median':>9}{'worst':>9}")
+    tr.section("explorer latency: control release to final picture (ms)")
+    tr.write_line(f"goal: median <= {GOAL_MEDIAN_MS:.0f} ms, worst <= {GOAL_WORST_MS:.0f} ms; "
+                  "noise = 2 standard errors of the median (from the MAD)")
+    tr.write_line(f"{'explorer':<36}{'n':>4}{'median':>8}{'worst':>7}{'noise':>7}  verdict")
     for r in rows:
-        tr.write_line(f"{r['explorer']:<34}{r['n']:>4}{r['median_ms']:>9.0f}{r['worst_ms']:>9.0f}")
+        tr.write_line(f"{r['explorer']:<36}{r['n']:>4}{r['median_ms']:>8.0f}"
+                      f"{r['worst_ms']:>7.0f}{r['noise_ms']:>7.0f}  {_verdict(r, baseline)}")
     tr.write_line(f"written to {path}")

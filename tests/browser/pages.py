@@ -124,31 +124,53 @@ def picture(explorer, selector=PICTURE):
         return i && i.src && i.complete && i.naturalWidth > 0 ? i.src : null; }""", selector)
 
 
-# Records the time of the release (mouseup) and of the first new picture decoded after it.
+# Records the time of the release (mouseup) and of every new picture decoded after arming
+# (a drag shows pictures before the release too: the explorers follow the hand).
 _ARM = """(e, [kind, sel]) => {
     const old = (e.querySelector(sel) || {}).src;
-    const t = window.__projlib = {released: null, shown: null, src: old};
+    const t = window.__projlib = {released: null, shown: [], src: old, armed: performance.now()};
     document.addEventListener(kind, () => { t.released = performance.now(); },
                               {capture: true, once: true});
     const obs = new MutationObserver(() => {
         const img = e.querySelector(sel);
-        if (!img || !img.src || img.src === old || t.pending === img.src) return;
-        t.pending = img.src;
-        img.decode().then(() => { if (t.shown === null && img.src === t.pending) {
-            t.shown = performance.now(); obs.disconnect(); } }).catch(() => {});
+        if (!img || !img.src || img.src === t.src) return;
+        const src = t.src = img.src;
+        img.decode().then(() => { if (img.src === src) t.shown.push(performance.now()); })
+            .catch(() => {});
     });
+    t.stop = () => obs.disconnect();
     obs.observe(e, {subtree: true, childList: true, attributes: true, attributeFilter: ['src']});
 }"""
 
+#: A picture is final when no new one has come for this long (the kernel draws the latest value
+#: last, so the last picture after a release shows the released value).
+QUIET_S = 0.8
 
-def _wait_picture(page, timeout=20.0):
+
+def _wait_picture(page, timeout=20.0, quiet=QUIET_S):
+    """Milliseconds from the release to the last picture (0 when the picture of the released
+    value was already shown at the release), once no new picture has come for ``quiet`` s;
+    None when no picture changed at all."""
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
-        t = page.evaluate("() => window.__projlib")
-        if t["shown"] is not None and t["released"] is not None:
-            return max(t["shown"] - t["released"], 0.0)
-        time.sleep(0.01)
+        t = page.evaluate("() => { const t = window.__projlib; return {released: t.released, "
+                          "shown: t.shown, now: performance.now()}; }")
+        last = t["shown"][-1] if t["shown"] else None
+        if t["released"] is not None and last is not None and t["now"] - last > 1e3 * quiet:
+            page.evaluate("() => window.__projlib.stop()")
+            return max(last - t["released"], 0.0)
+        time.sleep(0.02)
     return None
+
+
+def pictures_shown(page):
+    """Times (ms, page clock) of the pictures shown since the last arming, and the release."""
+    return page.evaluate("() => ({shown: window.__projlib.shown, "
+                         "released: window.__projlib.released, armed: window.__projlib.armed})")
+
+
+def arm(explorer, selector=PICTURE):
+    explorer.evaluate(_ARM, ["mouseup", selector])
 
 
 def controls(explorer):
@@ -163,19 +185,24 @@ def controls(explorer):
     return out
 
 
+def _slider_geometry(explorer, index):
+    slider = explorer.locator(".widget-slider").nth(index)
+    track = slider.locator(".noUi-target").first.bounding_box()
+    box = slider.locator(".noUi-handle").first.bounding_box()
+    return track, box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+
+
 def move(page, explorer, kind, index, step=0, selector=PICTURE):
-    """Move one control once (a slider drag, alternately right and left; or the next toggle
-    option) and return the milliseconds from release to the new picture (None: no change)."""
+    """Move one control once (a slider drag, alternately right and left, each drag longer
+    than the last so that no value is visited twice; or the next toggle option) and return
+    the milliseconds from release to the final picture (None: no change)."""
     explorer.evaluate("e => e.scrollIntoView({block: 'center'})")
     if kind == "slider":
-        slider = explorer.locator(".widget-slider").nth(index)
-        handle = slider.locator(".noUi-handle").first
-        track = slider.locator(".noUi-target").first.bounding_box()
-        box = handle.bounding_box()
-        x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-        room_right = track["x"] + track["width"] - x
-        dx = 45 if (step % 2 == 0 and room_right > 50) or x - track["x"] < 50 else -45
-        explorer.evaluate(_ARM, ["mouseup", selector])
+        track, x, y = _slider_geometry(explorer, index)
+        dx = (25 + 20 * step) * (1 if step % 2 == 0 else -1)
+        if not track["x"] + 5 < x + dx < track["x"] + track["width"] - 5:
+            dx = -dx
+        arm(explorer, selector)
         page.mouse.move(x, y)
         page.mouse.down()
         page.mouse.move(x + dx, y, steps=5)
@@ -185,9 +212,36 @@ def move(page, explorer, kind, index, step=0, selector=PICTURE):
         buttons = group.locator(".widget-toggle-button")
         current = next(k for k in range(buttons.count())
                        if "mod-active" in (buttons.nth(k).get_attribute("class") or ""))
-        explorer.evaluate(_ARM, ["mouseup", selector])
+        arm(explorer, selector)
         buttons.nth((current + 1) % buttons.count()).click()
     return _wait_picture(page)
+
+
+def drag_across(page, explorer, index, seconds=1.5, steps=40, back_to=None, selector=PICTURE):
+    """Drag slider ``index`` from its left end to its right end in ``seconds`` (then, with
+    ``back_to`` a fraction of the track, back there), release, and wait for the final picture.
+    Returns (ms from release to the final picture, pictures shown during the drag, seconds
+    the drag took)."""
+    explorer.evaluate("e => e.scrollIntoView({block: 'center'})")
+    track, x, y = _slider_geometry(explorer, index)
+    left, right = track["x"] + 1, track["x"] + track["width"] - 1
+    path = [left + (right - left) * k / steps for k in range(steps + 1)]
+    if back_to is not None:
+        end = left + (right - left) * back_to
+        path += [right + (end - right) * k / (steps // 2) for k in range(1, steps // 2 + 1)]
+    arm(explorer, selector)
+    page.mouse.move(x, y)
+    page.mouse.down()
+    t0 = time.monotonic()
+    for px in path:
+        page.mouse.move(px, y)
+        time.sleep(seconds / len(path))
+    took = time.monotonic() - t0
+    page.mouse.up()
+    ms = _wait_picture(page)
+    t = pictures_shown(page)
+    during = sum(1 for s in t["shown"] if s <= t["released"])
+    return ms, during, took
 
 
 def screenshot(page, explorer, path):

@@ -5,10 +5,13 @@ $PROJLIB_SCREENSHOTS (default: a temporary directory), the latency table to the 
 summary and to latency JSON beside them.
 """
 
+import math
+import re
+
 import pytest
 
 from . import pages
-from .conftest import ROOT, TOKEN
+from .conftest import GOAL_MEDIAN_MS, LATENCY, ROOT, TOKEN, latency_rows
 
 pytestmark = pytest.mark.browser
 
@@ -60,8 +63,50 @@ def test_lesson_runs_and_every_explorer_renders_and_redraws(lab, page, latency, 
     for k in range(explorers.count()):
         problems += exercise(page, explorers.nth(k), f"{lesson} explorer {k + 1}", latency,
                              screenshots, f"{lesson}-explorer{k + 1}")
+    if lesson == DRAGGED:
+        problems += drag_checks(page, explorers.first, f"lab {lesson}", latency)
     problems += pages.problems_on_page(page, pages.NB)
     assert not problems, "\n".join(problems)
+
+
+#: The lesson whose explorer the drag test drags (in JupyterLab and in Voilà).
+DRAGGED = "06_runup"
+
+
+def _shown_gamma_zeta(explorer):
+    """gamma and zeta from the picture's alt text in the explorer's line of numbers."""
+    text = explorer.locator(".widget-html").first.text_content()
+    m = re.search(r"Run-up γ = ([-\d.e]+), ζ = ([-\d.e]+)", text)
+    return (float(m.group(1)), float(m.group(2)), text) if m else (None, None, text)
+
+
+def _readout(explorer, index):
+    return float(explorer.locator(".widget-slider").nth(index).locator(".widget-readout")
+                 .first.text_content())
+
+
+def drag_checks(page, explorer, label, latency):
+    """Drag gamma fast across its whole range and back to a third of it; after each release
+    the numbers shown must be those of the slider's value (latest value wins), and the
+    picture must have followed the drag."""
+    from projlib import runup
+    problems = []
+    for back_to in (None, 0.33):
+        ms, during, took = pages.drag_across(page, explorer, 0, back_to=back_to)
+        if ms is None:
+            problems.append(f"{label}: no picture after dragging gamma")
+            continue
+        gamma, zeta = _readout(explorer, 0), _readout(explorer, 1)
+        shown_g, shown_z, text = _shown_gamma_zeta(explorer)
+        opt = runup.optimum(gamma, zeta)
+        if shown_g is None or not math.isclose(shown_g, gamma, abs_tol=1e-9) or \
+                f"{opt.psi_deg:.2f}°" not in text:
+            problems.append(f"{label}: slider at gamma = {gamma}, zeta = {zeta}, but the "
+                            f"explorer shows {text[:160]!r} after the drag")
+        latency.setdefault(f"{label} drag", []).append(
+            {"control": "gamma (whole range)", "ms": round(ms, 1),
+             "pictures_per_s": round(during / took, 1)})
+    return problems
 
 
 PRESENTED = "06_runup"
@@ -77,6 +122,7 @@ def test_a_lesson_presented_in_voila_renders_and_redraws(voila, page, latency, s
     for k in range(explorers.count()):
         problems += exercise(page, explorers.nth(k), f"voila {PRESENTED} explorer {k + 1}",
                              latency, screenshots, f"voila-{PRESENTED}-explorer{k + 1}")
+    problems += drag_checks(page, explorers.first, f"voila {PRESENTED}", latency)
     assert not problems, "\n".join(problems)
 
 
@@ -120,3 +166,17 @@ def test_baseline_interact_with_pyplot_into_an_output(lab, workdir, page, latenc
             assert ms is not None, f"the baseline did not redraw after moving {name!r}"
             samples.append({"control": name, "ms": round(ms, 1)})
     pages.screenshot(page, box, screenshots / "baseline-interact.png")
+
+
+def test_release_to_picture_meets_the_goal():
+    """Runs last: every explorer's median release-to-picture latency (this run's samples) is at
+    most the goal plus its measured noise (about two standard errors of the median, from the
+    samples' median absolute deviation).  The table, with the worst case, is printed at the
+    end of the run."""
+    rows = [r for r in latency_rows(LATENCY) if r["kind"] == "explorer"]
+    if not rows:
+        pytest.skip("no explorer was measured in this run")
+    slow = [f"{r['explorer']}: median {r['median_ms']:.0f} ms > {GOAL_MEDIAN_MS:.0f} ms "
+            f"+ noise {r['noise_ms']:.0f} ms" for r in rows
+            if r["median_ms"] > GOAL_MEDIAN_MS + r["noise_ms"]]
+    assert not slow, "\n".join(slow)
