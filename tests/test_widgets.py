@@ -188,3 +188,25 @@ def test_lift_update_at_beta_1_draws_the_limit_flight_and_says_why():
     assert s["range_opt"] == pytest.approx(math.pi, rel=1e-12)
     best = gid_line(fig, "optimum_flight")
     assert best.get_xdata()[-1] == pytest.approx(math.pi, rel=2e-3)      # drawn at 0.05 deg
+
+
+@pytest.mark.parametrize("name", list(W.SPECS))
+def test_layered_draw_gives_the_pixels_of_a_plain_draw(name):
+    """The frame layers an explorer keeps between pictures (draw_figure) change no pixel: each
+    control swept on one figure, against a plain canvas.draw() of a figure drawn once."""
+    fig, restored = W.new_figure(name), 0
+    default = {c.name: c.default for c in W.CONTROLS[name]}
+    for c in W.CONTROLS[name]:
+        values = c.options if c.kind == "toggle" else (c.min, c.default, c.default, c.default, c.max)
+        for v in values:
+            st = {**default, c.name: v}
+            W.UPDATES[name](fig, **st)
+            kept = {ax: f[2] for ax, f in getattr(fig, "explorer_frames", {}).items()
+                    if ax != "size"}
+            layered = W.draw_figure(fig).copy()
+            restored += sum(f[2] is not None and f[2] is kept.get(ax)
+                            for ax, f in fig.explorer_frames.items() if ax != "size")
+            plain = W.new_figure(name)
+            W.UPDATES[name](plain, **st)
+            assert np.array_equal(layered, W.draw_figure(plain, layered=False)), (name, st)
+    assert restored, "no frame layer was ever reused"

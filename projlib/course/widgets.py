@@ -157,12 +157,171 @@ def render_png(fig, dpi=WIDGET_DPI, compress_level=PNG_COMPRESSION):
     return encode_png(draw_figure(fig), compress_level)
 
 
-def draw_figure(fig):
-    """Draw ``fig`` on its Agg canvas; returns the pixels (height x width x 4, uint8)."""
+#: Draw each axes' frame (its ticks, tick labels, axis labels, grid and what lies below them)
+#: from a cached picture when nothing in it changed (see :func:`draw_figure`).
+LAYERED_DRAW = True
+
+
+def draw_figure(fig, layered=None):
+    """Draw ``fig`` on its Agg canvas; returns the pixels (height x width x 4, uint8).
+
+    Layered (the default, :data:`LAYERED_DRAW`): an axes' frame layer -- its background,
+    whatever lies below its axes in z-order, and the axes themselves (ticks, tick labels,
+    axis labels, grid) -- is most of the drawing time and seldom changes when a slider
+    moves.  The figure keeps, per axes, a picture of its frame layer with the signature of
+    what is in it (:func:`_frame_signature`: limits, scales, ticks and their labels, axis
+    labels, grid, each artist below the axes); when the signature is the same as last time,
+    that picture is put back instead of drawn, and the rest (lines, markers, legends,
+    titles, spines) is drawn over it in matplotlib's own order.  An axes whose frame changed
+    since the last draw is drawn whole (its picture is taken once it stays the same), and so
+    is one with anything it cannot sign, or whose frame would overlap another's.  The pixels are
+    those of a plain ``canvas.draw()`` (``benchmarks/widgets_bench.py --split`` and
+    tests/test_widgets.py compare them).
+    """
     if not isinstance(fig.canvas, FigureCanvasAgg):
         FigureCanvasAgg(fig)
-    fig.canvas.draw()
-    return np.asarray(fig.canvas.buffer_rgba())
+    canvas = fig.canvas
+    if not (LAYERED_DRAW if layered is None else layered):
+        canvas.draw()
+        return np.asarray(canvas.buffer_rgba())
+    renderer = canvas.get_renderer()
+    for ax in fig.axes:
+        ax.apply_aspect()
+    size = tuple(renderer.get_canvas_width_height())
+    old = getattr(fig, "explorer_frames", {})
+    old = old if old.get("size") == size else {}
+    frames, layers, taken = {"size": size}, [], []
+    renderer.clear()
+    fig.patch.draw(renderer)
+    for ax in fig.axes:
+        layer, hit = _frame_layer(ax), old.get(ax)
+        same = layer is not None and hit is not None and hit[0] == layer[0]
+        if not same:                 # new, or changing: drawn whole until it stays the same
+            frames[ax] = (None if layer is None else layer[0], None, None)
+            layers.append(None)
+            continue
+        bbox = hit[1] if hit[2] is not None else _frame_bbox(ax, renderer, layer)
+        if any(bbox.overlaps(other) for other in taken):
+            layers.append(None)
+            continue
+        taken.append(bbox)
+        if hit[2] is None:           # the same as last time: keep a picture of its frame
+            _draw_frame(ax, renderer, layer[1])
+            hit = (layer[0], bbox, canvas.copy_from_bbox(bbox))
+        else:
+            canvas.restore_region(hit[2])
+        frames[ax] = hit
+        layers.append(layer)
+    fig.explorer_frames = frames
+    _draw_above(fig, renderer, layers)
+    fig.stale = False
+    return np.asarray(canvas.buffer_rgba())
+
+
+def _frame_bbox(ax, renderer, layer):
+    """Where the frame layer of ``ax`` draws (display pixels, padded, whole pixels)."""
+    boxes = [ax.bbox, ax.xaxis.get_tightbbox(renderer), ax.yaxis.get_tightbbox(renderer)]
+    boxes += [a.get_window_extent(renderer) for a in layer[2] if not a.get_clip_on()]
+    box = Bbox.union([b for b in boxes if b is not None and b.width > 0 and b.height > 0])
+    (x0, y0), (x1, y1) = box.get_points()
+    w, h = ax.figure.bbox.width, ax.figure.bbox.height
+    return Bbox([[max(math.floor(x0) - 2, 0), max(math.floor(y0) - 2, 0)],
+                 [min(math.ceil(x1) + 2, w), min(math.ceil(y1) + 2, h)]])
+
+
+def _draw_frame(ax, renderer, above):
+    """Draw ``ax`` without the artists ``above`` its axes (marked animated meanwhile)."""
+    for art in above:
+        art.set_animated(True)
+    try:
+        ax.draw(renderer)
+    finally:
+        for art in above:
+            art.set_animated(False)
+
+
+def _frame_layer(ax):
+    """(signature of the frame layer, the artists above it in drawing order, the artists
+    below the axes), or None when ``ax`` must be drawn whole (axis off, or an artist below
+    the axes that has no signature)."""
+    if not ax.axison or ax.get_animated():
+        return None
+    children = [a for a in ax.get_children() if a is not ax.patch and a.get_visible()]
+    order = sorted(children, key=lambda a: a.get_zorder())      # stable: matplotlib's order
+    axes = [k for k, a in enumerate(order) if a is ax.xaxis or a is ax.yaxis]
+    if len(axes) != 2 or any(a.get_animated() for a in order):
+        return None
+    below = [a for a in order[:axes[-1] + 1] if a is not ax.xaxis and a is not ax.yaxis]
+    signature = _frame_signature(ax, below)
+    return None if signature is None else (signature, order[axes[-1] + 1:], below)
+
+
+def _draw_above(fig, renderer, layers):
+    """Draw what the frame layers leave out: each axes' artists above its axes (or the whole
+    axes when it has no frame layer), then the figure's own artists (the title)."""
+    for ax, layer in zip(fig.axes, layers):
+        if layer is None:
+            ax.draw(renderer)
+        else:
+            for art in layer[1]:
+                art.draw(renderer)
+    for art in sorted((*fig.lines, *fig.patches, *fig.texts, *fig.images, *fig.legends,
+                       *fig.artists), key=lambda a: a.get_zorder()):
+        art.draw(renderer)
+
+
+def _frame_signature(ax, below):
+    """Everything the frame layer of ``ax`` shows, as a comparable value (None: unknown)."""
+    parts = [ax.get_position().bounds, ax.get_xlim(), ax.get_ylim(), ax.get_xscale(),
+             ax.get_yscale(), ax.patch.get_facecolor()]
+    for axis in (ax.xaxis, ax.yaxis):
+        grid = axis.get_gridlines()
+        parts += [tuple(axis.get_majorticklocs()), tuple(axis.get_minorticklocs()),
+                  type(axis.get_major_locator()).__name__,
+                  type(axis.get_major_formatter()).__name__,
+                  type(axis.get_minor_formatter()).__name__,
+                  _text_signature(axis.label), axis.get_label_position(),
+                  axis.get_ticks_position(),
+                  (grid[0].get_visible(), grid[0].get_alpha()) if grid else None]
+    for art in below:
+        sig = _artist_signature(art)
+        if sig is None:
+            return None
+        parts.append(sig)
+    return tuple(parts)
+
+
+def _text_signature(t):
+    return (t.get_text(), t.get_position(), t.get_color(), t.get_fontsize(), t.get_visible(),
+            t.get_rotation(), t.get_ha(), t.get_va(), t.get_fontweight())
+
+
+def _artist_signature(a):
+    """A comparable value for a line, patch, collection or text below the axes, else None."""
+    from matplotlib.collections import Collection
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    from matplotlib.text import Text
+    common = (type(a).__name__, a.get_zorder(), a.get_alpha(), a.get_clip_on())
+    if isinstance(a, Line2D):
+        return common + (a.get_xydata().tobytes(), str(a.get_color()), a.get_linewidth(),
+                         a.get_linestyle(), a.get_marker(), a.get_markersize(),
+                         str(a.get_markerfacecolor()), str(a.get_markeredgecolor()),
+                         a.get_transform() is a.axes.transData)
+    if isinstance(a, Patch):
+        return common + (a.get_path().vertices.tobytes(),
+                         a.get_patch_transform().get_matrix().tobytes(),
+                         tuple(a.get_facecolor()), tuple(a.get_edgecolor()), a.get_linewidth(),
+                         a.get_linestyle(), a.get_hatch(), a.get_transform() is a.axes.transData)
+    if isinstance(a, Collection):
+        return common + (tuple(p.vertices.tobytes() for p in a.get_paths()),
+                         np.asarray(a.get_facecolor()).tobytes(),
+                         np.asarray(a.get_edgecolor()).tobytes(),
+                         np.asarray(a.get_linewidth()).tobytes(), a.get_hatch(),
+                         np.asarray(a.get_offsets()).tobytes())
+    if isinstance(a, Text):
+        return common + _text_signature(a)
+    return None
 
 
 def encode_png(rgba, compress_level=PNG_COMPRESSION):
