@@ -16,10 +16,10 @@ and the way a student would draw the same picture (a new figure each call, saved
 
 With ``--split [BEFORE]``, each explorer (01-07) is timed before and after the change that
 keeps the figures (``BEFORE``: a directory holding a copy of the package renamed
-``projlib_old``, or a git revision, default ``HEAD`` of the file's history before it: see
-``--help``), the two interleaved state by state in the same run: the update (physics and
+``projlib_old``, or a git revision, default :data:`BEFORE_REV`), the two interleaved state by state in the same run: the update (physics and
 drawing commands), the Agg draw, the PNG encoding and the bytes sent to the browser; before,
-``savefig`` draws and encodes in one call (shown as draw + encode).  The same sweep again
+``savefig`` draws and encodes in one call (shown as draw + encode); the draw of the same
+update without the kept frame layers (``draw_figure(layered=False)``) is timed beside it.  The same sweep again
 through the explorer's picture cache (a drag back over the same values) is the last column.
 
 Run: ``.venv/bin/python benchmarks/widgets_bench.py [--calls 20] [--no-figures] [--levers]
@@ -36,6 +36,8 @@ import time
 os.environ.setdefault("MPLBACKEND", "Agg")
 
 UPDATE_TARGET_MS = 100.0
+#: The last commit whose explorers cleared and redrew the whole figure on every change.
+BEFORE_REV = "22d48f2"
 FIGURES_TARGET_S = 15.0
 
 
@@ -171,6 +173,15 @@ def _time_old(OW, OS, name, fig, st):
     return {"update": t1 - t0, "draw + encode": time.perf_counter() - t1, "bytes": len(png)}
 
 
+def _time_plain(W, S, name, fig, st):
+    """This tree's update and encoding with a plain draw (no frame layers kept)."""
+    t0 = time.perf_counter()
+    (S.update_sports if name is None else W.UPDATES[name])(fig, **st)
+    t1 = time.perf_counter()
+    W.encode_png(W.draw_figure(fig, layered=False))
+    return {"update": t1 - t0, "draw": time.perf_counter() - t1}
+
+
 def _time_new(explorer, st):
     if hasattr(explorer, "picture"):
         explorer.picture(tuple(st.items()))
@@ -190,21 +201,27 @@ def _set(explorer, st):
 
 def bench_split(calls, before):
     """Median ms per step, before and after, interleaved state by state."""
+    from projlib.course import sports_widgets as S
+    from projlib.course import widgets as W
     from projlib.course.plotting import CourseFigure
     OW, OS = _old_package(before)
     rows = []
     for label, states, name, explorer in _split_cases(calls):
         fig = OW.new_figure(name) if name else CourseFigure(figsize=(10.0, 4.2), dpi=90)
+        plain_fig = W.new_figure(name) if name else CourseFigure(figsize=(10.0, 4.2), dpi=90)
         explorer._pictures.clear()
-        old, new = [], []
+        old, new, plain = [], [], []
         for k, st in enumerate(states):
-            if k % 2:                                       # alternate who goes first
-                new.append(_time_new(explorer, st))
-            old.append(_time_old(OW, OS, name, fig, st))
-            if not k % 2:
-                new.append(_time_new(explorer, st))
+            for i in range(3):                              # rotate who goes first
+                which = (i + k) % 3
+                if which == 0:
+                    old.append(_time_old(OW, OS, name, fig, st))
+                elif which == 1:
+                    new.append(_time_new(explorer, st))
+                else:
+                    plain.append(_time_plain(W, S, name, plain_fig, st))
         cached = [_time_new(explorer, st) for st in states]
-        rows.append((label, old, new, cached))
+        rows.append((label, old, new, cached, plain))
     return rows
 
 
@@ -214,11 +231,13 @@ def _ms(samples, key):
 
 def print_split(rows):
     print()
-    print("update cost split, median ms per change (before: savefig draws and encodes at once)")
+    print("update cost split, median ms per change (before: savefig draws and encodes at once;")
+    print("after: frame layers kept between pictures; 'plain draw': the same update drawn")
+    print("without them; 'cached': the sweep again through the explorer's picture cache)")
     print(f"{'explorer':16s}{'before upd':>11s}{'draw+enc':>9s}{'total':>8s}{'KB':>6s} |"
           f"{'after upd':>10s}{'draw':>7s}{'encode':>7s}{'total':>8s}{'KB':>6s}"
-          f"{'x faster':>9s}{'cached':>7s}")
-    for label, old, new, cached in rows:
+          f"{'x faster':>9s}{'cached':>7s} | {'plain draw':>10s}")
+    for label, old, new, cached, plain in rows:
         before = [s["update"] + s["draw + encode"] for s in old]
         after = [s["update"] + s["draw"] + s["encode"] for s in new if not s["cached"]]
         b, a = 1e3 * statistics.median(before), 1e3 * statistics.median(after)
@@ -227,7 +246,7 @@ def print_split(rows):
               f"{statistics.median(s['bytes'] for s in old) / 1e3:6.0f} |"
               f"{_ms(new, 'update'):10.1f}{_ms(new, 'draw'):7.1f}{_ms(new, 'encode'):7.1f}"
               f"{a:8.1f}{statistics.median(s['bytes'] for s in new if not s['cached']) / 1e3:6.0f}"
-              f"{b / a:8.1f}x{hits:4d}/{len(cached)}")
+              f"{b / a:8.1f}x{hits:4d}/{len(cached)} | {_ms(plain, 'draw'):10.1f}")
 
 
 def bench_figures():
@@ -247,11 +266,11 @@ def main(argv=None):
     parser.add_argument("--calls", type=int, default=20, help="update calls per explorer")
     parser.add_argument("--levers", action="store_true",
                         help="also time each latency lever undone, and the student's way")
-    parser.add_argument("--split", nargs="?", const="HEAD~2", default=None,
+    parser.add_argument("--split", nargs="?", const=BEFORE_REV, default=None,
                         metavar="DIR_OR_REV",
                         help="before/after split (compute/draw/encode/bytes), interleaved; "
                              "the earlier package: a directory with projlib_old/ or a git "
-                             "revision (default HEAD~2)")
+                             "revision (default: the commit before the explorers kept their figures)")
     parser.add_argument("--no-figures", action="store_true",
                         help="skip timing python -m projlib figures")
     args = parser.parse_args(argv)
