@@ -180,6 +180,8 @@ def screenshots():
 
 #: explorer -> list of {"control", "ms"}: filled by the tests, reported at the end.
 LATENCY = {}
+#: lesson -> seconds from Run All Cells to an idle kernel with every cell run (first pictures).
+RUN_ALL = {}
 SHOTS_DIR = []
 
 
@@ -242,7 +244,8 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
     out = SHOTS_DIR[0] if SHOTS_DIR else Path(tempfile.gettempdir())
     path = Path(os.environ.get("PROJLIB_LATENCY_JSON") or out / "projlib-latency.json")
     rows = latency_rows(LATENCY)
-    path.write_text(json.dumps({"explorers": rows, "samples": LATENCY}, indent=1))
+    path.write_text(json.dumps({"explorers": rows, "samples": LATENCY, "run_all_s": RUN_ALL},
+                               indent=1))
     baseline = next((r["median_ms"] for r in rows if r["kind"] == "baseline"), None)
     tr = terminalreporter
     tr.section("explorer latency: control release to final picture (ms)")
@@ -252,4 +255,7 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
     for r in rows:
         tr.write_line(f"{r['explorer']:<36}{r['n']:>4}{r['median_ms']:>8.0f}"
                       f"{r['worst_ms']:>7.0f}{r['noise_ms']:>7.0f}  {_verdict(r, baseline)}")
+    if RUN_ALL:
+        tr.write_line("Run All Cells to every cell run, every explorer's first picture drawn (s): "
+                      + ", ".join(f"{k[:2]} {v:.1f}" for k, v in sorted(RUN_ALL.items())))
     tr.write_line(f"written to {path}")

@@ -56,6 +56,10 @@ def _unrun_cells(page):
         .filter(p => p.textContent.trim() === '[ ]:').length""")
 
 
+#: The fixed pauses of one successful :func:`run_all` (seconds), not part of the kernel's time.
+RUN_ALL_SETTLE_S = 2.0
+
+
 def run_all(page, attempts=3):
     """Run → Run All Cells, and wait until every code cell has run (the click is retried
     when a busy machine swallowed it)."""

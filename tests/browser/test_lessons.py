@@ -7,11 +7,12 @@ summary and to latency JSON beside them.
 
 import math
 import re
+import time
 
 import pytest
 
 from . import pages
-from .conftest import GOAL_MEDIAN_MS, LATENCY, ROOT, TOKEN, latency_rows
+from .conftest import GOAL_MEDIAN_MS, LATENCY, ROOT, RUN_ALL, TOKEN, latency_rows
 
 pytestmark = pytest.mark.browser
 
@@ -55,7 +56,9 @@ def test_lesson_runs_and_every_explorer_renders_and_redraws(lab, page, latency, 
                                                              lesson):
     pages.open_notebook(page, lab.port, TOKEN, lesson)
     problems = pages.saved_view_problems(page, screenshots / f"{lesson}-saved.png")
+    t0 = time.monotonic()
     pages.run_all(page)
+    RUN_ALL[lesson] = time.monotonic() - t0 - pages.RUN_ALL_SETTLE_S
     problems += pages.problems_on_page(page, pages.NB)
     explorers = page.locator(f"{pages.NB} {pages.EXPLORER}")
     if explorers.count() == 0:
