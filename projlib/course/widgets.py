@@ -984,13 +984,18 @@ class Explorer(SavedView, widgets.VBox):
     controls : dict
         Control name -> ipywidgets control.
     figure : matplotlib.figure.Figure
-        The figure the update function draws into.
+        The figure the update function draws into, built once and kept (its axes too).  It
+        shows the last state drawn, which is not the current one when the current picture
+        came from the cache of the last :data:`PICTURE_CACHE` states.
     image : ipywidgets.Image
         The rendered picture (PNG).
     text : ipywidgets.HTML
         The numbers shown.
     result : dict
-        What the last update returned.
+        What the update returned for the current state.
+    timings : dict
+        How the current picture was made: ``cached``, or the seconds of ``update``,
+        ``draw`` and ``encode`` and the PNG's ``bytes``.
     """
 
     def __init__(self, name):
