@@ -146,6 +146,9 @@ _ARM = """(e, [kind, sel]) => {
     obs.observe(e, {subtree: true, childList: true, attributes: true, attributeFilter: ['src']});
 }"""
 
+#: Pictures shown before and after the release in the last move (filled by _wait_picture).
+LAST_MOVE = {}
+
 #: A picture is final when no new one has come for this long (the kernel draws the latest value
 #: last, so the last picture after a release shows the released value).
 QUIET_S = 0.8
@@ -162,6 +165,8 @@ def _wait_picture(page, timeout=20.0, quiet=QUIET_S):
         last = t["shown"][-1] if t["shown"] else None
         if t["released"] is not None and last is not None and t["now"] - last > 1e3 * quiet:
             page.evaluate("() => window.__projlib.stop()")
+            LAST_MOVE["after_release"] = sum(1 for s in t["shown"] if s > t["released"])
+            LAST_MOVE["before_release"] = len(t["shown"]) - LAST_MOVE["after_release"]
             return max(last - t["released"], 0.0)
         time.sleep(0.02)
     return None

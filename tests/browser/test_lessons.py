@@ -46,7 +46,7 @@ def exercise(page, explorer, label, latency, shots, stem):
             if ms is None:
                 problems.append(f"{label}: moving {kind} {name!r} did not change the picture")
                 break
-            samples.append({"control": name, "ms": round(ms, 1)})
+            samples.append({"control": name, "ms": round(ms, 1), **pages.LAST_MOVE})
     pages.screenshot(page, explorer, shots / f"{stem}-after.png")
     return problems
 
