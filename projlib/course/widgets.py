@@ -10,8 +10,14 @@ Each explorer has two halves:
   ipywidgets ``VBox`` of sliders, the picture (a PNG in a ``widgets.Image``,
   no ipympl needed) and the numbers as text.  The picture is drawn once at
   build time, so a sensible figure shows before anyone touches a control.
-  Sliders use ``continuous_update=False``: the figure is redrawn when a
-  slider is released.
+  Sliders use ``continuous_update=True``: the picture follows a drag.  The
+  kernel draws each change before it answers, and the browser's widget
+  manager keeps at most one change in flight per control and merges the
+  ones that arrive meanwhile into one (ipywidgets' message throttle), so
+  the latest value wins and no queue builds up; the picture after a
+  release shows the released value.  The figure and its axes are built
+  once and kept (:func:`reset_axes`), and each explorer keeps the pictures
+  of its last :data:`PICTURE_CACHE` states.
 
 =====================  =========  ==============================================
 builder                lesson     controls (:data:`SPECS`)
@@ -32,11 +38,17 @@ exist are ``None``.
 import base64
 import io
 import math
+import time
 from dataclasses import dataclass
 from functools import lru_cache
 
 import ipywidgets as widgets
 import numpy as np
+from matplotlib import rcParams
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.ticker import AutoLocator, FixedLocator
+from matplotlib.transforms import Bbox
+from PIL import Image
 
 from ..errors import ParameterError, ProjlibError
 from ..flight import flight_range
@@ -70,6 +82,8 @@ __all__ = [
 
 #: Resolution of the explorers' pictures (dots per inch).
 WIDGET_DPI = 90
+#: How many states' pictures each explorer keeps (a drag back, a toggle back: no redraw).
+PICTURE_CACHE = 64
 #: Width of every control; the controls sit in a grid of columns this wide.
 CONTROL_WIDTH = "340px"
 
@@ -104,7 +118,7 @@ class Control:
         cls = widgets.IntSlider if self.kind == "int" else widgets.FloatSlider
         kwargs = {} if self.kind == "int" else {"readout_format": self.readout}
         return cls(min=self.min, max=self.max, step=self.step, value=self.default,
-                   description=self.label, continuous_update=False, tooltip=self.help,
+                   description=self.label, continuous_update=True, tooltip=self.help,
                    style=style, layout=layout, **kwargs)
 
 
@@ -130,17 +144,248 @@ PNG_COMPRESSION = 1
 
 
 def render_png(fig, dpi=WIDGET_DPI, compress_level=PNG_COMPRESSION):
-    """The figure as PNG bytes (what the explorer displays)."""
+    """The figure as PNG bytes (what the explorer displays).
+
+    At the figure's own dpi the figure is drawn once on its own Agg canvas (kept on the
+    figure) and its pixels encoded by Pillow, opaque RGB (the figures are opaque): the same
+    pixels as ``savefig`` without its second canvas and metadata.  Other dpi: ``savefig``.
+    """
+    if dpi != fig.dpi:
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=dpi, pil_kwargs={"compress_level": compress_level})
+        return buf.getvalue()
+    return encode_png(draw_figure(fig), compress_level)
+
+
+#: Draw each axes' frame (its ticks, tick labels, axis labels, grid and what lies below them)
+#: from a cached picture when nothing in it changed (see :func:`draw_figure`).
+LAYERED_DRAW = True
+
+
+def draw_figure(fig, layered=None):
+    """Draw ``fig`` on its Agg canvas; returns the pixels (height x width x 4, uint8).
+
+    Layered (the default, :data:`LAYERED_DRAW`): an axes' frame layer -- its background,
+    whatever lies below its axes in z-order, and the axes themselves (ticks, tick labels,
+    axis labels, grid) -- is most of the drawing time and seldom changes when a slider
+    moves.  The figure keeps, per axes, a picture of its frame layer with the signature of
+    what is in it (:func:`_frame_signature`: limits, scales, ticks and their labels, axis
+    labels, grid, each artist below the axes); when the signature is the same as last time,
+    that picture is put back instead of drawn, and the rest (lines, markers, legends,
+    titles, spines) is drawn over it in matplotlib's own order.  An axes whose frame changed
+    since the last draw is drawn whole (its picture is taken once it stays the same), and so
+    is one with anything it cannot sign, or whose frame would overlap another's.  The pixels are
+    those of a plain ``canvas.draw()`` (``benchmarks/widgets_bench.py --split`` and
+    tests/test_widgets.py compare them).
+    """
+    if not isinstance(fig.canvas, FigureCanvasAgg):
+        FigureCanvasAgg(fig)
+    canvas = fig.canvas
+    if not (LAYERED_DRAW if layered is None else layered):
+        canvas.draw()
+        return np.asarray(canvas.buffer_rgba())
+    renderer = canvas.get_renderer()
+    for ax in fig.axes:
+        ax.apply_aspect()
+    size = tuple(renderer.get_canvas_width_height())
+    old = getattr(fig, "explorer_frames", {})
+    old = old if old.get("size") == size else {}
+    frames, layers, taken = {"size": size}, [], []
+    renderer.clear()
+    fig.patch.draw(renderer)
+    for ax in fig.axes:
+        layer, hit = _frame_layer(ax), old.get(ax)
+        same = layer is not None and hit is not None and hit[0] == layer[0]
+        if not same:                 # new, or changing: drawn whole until it stays the same
+            frames[ax] = (None if layer is None else layer[0], None, None)
+            layers.append(None)
+            continue
+        bbox = hit[1] if hit[2] is not None else _frame_bbox(ax, renderer, layer)
+        if any(bbox.overlaps(other) for other in taken):
+            layers.append(None)
+            continue
+        taken.append(bbox)
+        if hit[2] is None:           # the same as last time: keep a picture of its frame
+            _draw_frame(ax, renderer, layer[1])
+            hit = (layer[0], bbox, canvas.copy_from_bbox(bbox))
+        else:
+            canvas.restore_region(hit[2])
+        frames[ax] = hit
+        layers.append(layer)
+    fig.explorer_frames = frames
+    _draw_above(fig, renderer, layers)
+    fig.stale = False
+    return np.asarray(canvas.buffer_rgba())
+
+
+def _frame_bbox(ax, renderer, layer):
+    """Where the frame layer of ``ax`` draws (display pixels, padded, whole pixels)."""
+    boxes = [ax.bbox, ax.xaxis.get_tightbbox(renderer), ax.yaxis.get_tightbbox(renderer)]
+    boxes += [a.get_window_extent(renderer) for a in layer[2] if not a.get_clip_on()]
+    box = Bbox.union([b for b in boxes if b is not None and b.width > 0 and b.height > 0])
+    (x0, y0), (x1, y1) = box.get_points()
+    w, h = ax.figure.bbox.width, ax.figure.bbox.height
+    return Bbox([[max(math.floor(x0) - 2, 0), max(math.floor(y0) - 2, 0)],
+                 [min(math.ceil(x1) + 2, w), min(math.ceil(y1) + 2, h)]])
+
+
+def _draw_frame(ax, renderer, above):
+    """Draw ``ax`` without the artists ``above`` its axes (marked animated meanwhile)."""
+    for art in above:
+        art.set_animated(True)
+    try:
+        ax.draw(renderer)
+    finally:
+        for art in above:
+            art.set_animated(False)
+
+
+def _frame_layer(ax):
+    """(signature of the frame layer, the artists above it in drawing order, the artists
+    below the axes), or None when ``ax`` must be drawn whole (axis off, or an artist below
+    the axes that has no signature)."""
+    if not ax.axison or ax.get_animated():
+        return None
+    children = [a for a in ax.get_children() if a is not ax.patch and a.get_visible()]
+    order = sorted(children, key=lambda a: a.get_zorder())      # stable: matplotlib's order
+    axes = [k for k, a in enumerate(order) if a is ax.xaxis or a is ax.yaxis]
+    if len(axes) != 2 or any(a.get_animated() for a in order):
+        return None
+    below = [a for a in order[:axes[-1] + 1] if a is not ax.xaxis and a is not ax.yaxis]
+    signature = _frame_signature(ax, below)
+    return None if signature is None else (signature, order[axes[-1] + 1:], below)
+
+
+def _draw_above(fig, renderer, layers):
+    """Draw what the frame layers leave out: each axes' artists above its axes (or the whole
+    axes when it has no frame layer), then the figure's own artists (the title)."""
+    for ax, layer in zip(fig.axes, layers):
+        if layer is None:
+            ax.draw(renderer)
+        else:
+            for art in layer[1]:
+                art.draw(renderer)
+    for art in sorted((*fig.lines, *fig.patches, *fig.texts, *fig.images, *fig.legends,
+                       *fig.artists), key=lambda a: a.get_zorder()):
+        art.draw(renderer)
+
+
+def _frame_signature(ax, below):
+    """Everything the frame layer of ``ax`` shows, as a comparable value (None: unknown)."""
+    parts = [ax.get_position().bounds, ax.get_xlim(), ax.get_ylim(), ax.get_xscale(),
+             ax.get_yscale(), ax.patch.get_facecolor()]
+    for axis in (ax.xaxis, ax.yaxis):
+        grid = axis.get_gridlines()
+        parts += [tuple(axis.get_majorticklocs()), tuple(axis.get_minorticklocs()),
+                  type(axis.get_major_locator()).__name__,
+                  type(axis.get_major_formatter()).__name__,
+                  type(axis.get_minor_formatter()).__name__,
+                  _text_signature(axis.label), axis.get_label_position(),
+                  axis.get_ticks_position(),
+                  (grid[0].get_visible(), grid[0].get_alpha()) if grid else None]
+    for art in below:
+        sig = _artist_signature(art)
+        if sig is None:
+            return None
+        parts.append(sig)
+    return tuple(parts)
+
+
+def _text_signature(t):
+    return (t.get_text(), t.get_position(), t.get_color(), t.get_fontsize(), t.get_visible(),
+            t.get_rotation(), t.get_ha(), t.get_va(), t.get_fontweight())
+
+
+def _artist_signature(a):
+    """A comparable value for a line, patch, collection or text below the axes, else None."""
+    from matplotlib.collections import Collection
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    from matplotlib.text import Text
+    common = (type(a).__name__, a.get_zorder(), a.get_alpha(), a.get_clip_on())
+    if isinstance(a, Line2D):
+        return common + (a.get_xydata().tobytes(), str(a.get_color()), a.get_linewidth(),
+                         a.get_linestyle(), a.get_marker(), a.get_markersize(),
+                         str(a.get_markerfacecolor()), str(a.get_markeredgecolor()),
+                         a.get_transform() is a.axes.transData)
+    if isinstance(a, Patch):
+        return common + (a.get_path().vertices.tobytes(),
+                         a.get_patch_transform().get_matrix().tobytes(),
+                         tuple(a.get_facecolor()), tuple(a.get_edgecolor()), a.get_linewidth(),
+                         a.get_linestyle(), a.get_hatch(), a.get_transform() is a.axes.transData)
+    if isinstance(a, Collection):
+        return common + (tuple(p.vertices.tobytes() for p in a.get_paths()),
+                         np.asarray(a.get_facecolor()).tobytes(),
+                         np.asarray(a.get_edgecolor()).tobytes(),
+                         np.asarray(a.get_linewidth()).tobytes(), a.get_hatch(),
+                         np.asarray(a.get_offsets()).tobytes())
+    if isinstance(a, Text):
+        return common + _text_signature(a)
+    return None
+
+
+def encode_png(rgba, compress_level=PNG_COMPRESSION):
+    """PNG bytes of opaque pixels (the alpha channel dropped)."""
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi, pil_kwargs={"compress_level": compress_level})
+    Image.fromarray(np.ascontiguousarray(rgba[..., :3])).save(
+        buf, format="png", compress_level=compress_level)
     return buf.getvalue()
 
 
 def _two_axes(fig, name, ratios=(1.2, 1.0)):
     fig = new_figure(name) if fig is None else fig
+    return fig, two_axes(fig, ratios, _MARGINS)
+
+
+def two_axes(fig, ratios, margins):
+    """Two axes side by side on ``fig``: the figure's own when it already has them in this
+    layout (emptied by :func:`reset_axes`: keeping the axes keeps their ticks, which a
+    ``fig.clear()`` and new subplots would rebuild on every change), else new ones."""
+    layout = ("two axes", tuple(ratios), tuple(sorted(margins.items())))
+    if getattr(fig, "explorer_layout", None) == layout and len(fig.axes) == 2:
+        for ax in fig.axes:
+            reset_axes(ax)
+        return tuple(fig.axes)
     fig.clear()
-    axes = fig.subplots(1, 2, gridspec_kw={"width_ratios": list(ratios), **_MARGINS})
-    return fig, axes
+    axes = fig.subplots(1, 2, gridspec_kw={"width_ratios": list(ratios), **margins})
+    fig.explorer_layout = layout
+    return tuple(axes)
+
+
+def reset_axes(ax):
+    """Empty ``ax`` for the next picture: its artists, legend, titles, labels, fixed ticks,
+    log scales, aspect and data limits go; the axes, its spines and its tick objects stay."""
+    for art in (*ax.lines, *ax.collections, *ax.patches, *ax.texts, *ax.images, *ax.artists):
+        art.remove()
+    if ax.get_legend() is not None:
+        ax.get_legend().remove()
+    for loc in ("left", "center", "right"):
+        ax.set_title("", loc=loc)
+    ax.set_xlabel("")
+    ax.set_ylabel("")
+    for axis, get_scale, set_scale in ((ax.xaxis, ax.get_xscale, ax.set_xscale),
+                                       (ax.yaxis, ax.get_yscale, ax.set_yscale)):
+        if get_scale() != "linear":
+            set_scale("linear")
+        if isinstance(axis.get_major_locator(), FixedLocator):
+            axis.set_major_locator(AutoLocator())
+    ax.set_aspect("auto")
+    ax.set_position(ax.get_position(original=True), which="active")
+    ax.set_axis_on()
+    ax.dataLim.set_points(Bbox.null().get_points())
+    ax.ignore_existing_data_limits = True
+    ax.set_autoscale_on(True)
+
+
+def _title(ax, text, fontsize=10, **kwargs):
+    """``ax.set_title`` at the place matplotlib would choose (y = 1, the default pad) without
+    asking it to measure every tick label for that on each draw; the colour is reset."""
+    return ax.set_title(text, fontsize=fontsize, y=1.0, color=kwargs.pop("color", _TITLE_COLOUR),
+                        **kwargs)
+
+
+_TITLE_COLOUR = (rcParams["text.color"] if rcParams["axes.titlecolor"] == "auto"
+                 else rcParams["axes.titlecolor"])
 
 
 def _message(ax, text):
@@ -192,7 +437,7 @@ def update_vacuum(fig=None, *, theta_deg=30.0, zeta=0.0):
     draw_trajectories(ax_t, drawn, zeta, opt, best)
     _fit_flights(ax_t, [tr for _, tr in drawn + ((0.0, best),) if tr is not None
                         and not isinstance(tr, str)], zeta)
-    ax_t.set_title("flights", fontsize=10)
+    _title(ax_t, "flights", fontsize=10)
     got = drawn[0][1]
     message = "" if not isinstance(got, str) else got
     rng = None if message else got.range
@@ -219,7 +464,7 @@ def update_vacuum(fig=None, *, theta_deg=30.0, zeta=0.0):
     ax_r.set_ylabel(r"range $L$ (units of $q_i^2/g$)")
     ax_r.legend(fontsize=LEGEND_SIZE, loc="lower center")
     ax_r.grid(alpha=0.3)
-    ax_r.set_title("range against angle", fontsize=10)
+    _title(ax_r, "range against angle", fontsize=10)
     loss = None if rng is None else 100.0 * (1.0 - rng / max_range)
     alt = _fig_title(fig, f"Vacuum, landing height ζ = {zeta:g}: the best angle is "
                     rf"{math.degrees(theta_opt):.1f}{DEG} (Eq. 10)")
@@ -281,7 +526,7 @@ def update_drag(fig=None, *, eps_d=0.5, model="quadratic"):
     draw_trajectories(ax_t, drawn, 0.0, opt, best)
     _fit_flights(ax_t, [tr for _, tr in drawn + ((0.0, best),) if tr is not None
                         and not isinstance(tr, str)])
-    ax_t.set_title("flights", fontsize=10)
+    _title(ax_t, "flights", fontsize=10)
     message = opt if isinstance(opt, str) else ""
     e, eq13, cohen, pts, lin, quad = _drag_curves()
     sel_lin = model == "linear"
@@ -307,7 +552,7 @@ def update_drag(fig=None, *, eps_d=0.5, model="quadratic"):
     ax_o.set_ylabel(THETA_OPT_LABEL)
     ax_o.legend(fontsize=LEGEND_SIZE, loc="lower left")
     ax_o.grid(alpha=0.3)
-    ax_o.set_title("optimum angle against drag", fontsize=10)
+    _title(ax_o, "optimum angle against drag", fontsize=10)
     name = "quadratic law" if model == "quadratic" else "linearized model"
     alt = _fig_title(fig, rf"Drag alone ({name}), $\varepsilon_D$ = {eps_d:g}: "
                + (f"{T_OPT} = {opt.theta_deg:.2f}{DEG}" if not message
@@ -378,11 +623,11 @@ def update_lift(fig=None, *, beta=0.5):
     ax_r.axhline(0, color="0.3", lw=0.6)
     ax_r.legend(fontsize=LEGEND_SIZE, loc="lower left")
     ax_r.grid(alpha=0.3)
-    ax_r.set_title("range against angle: how flat is the top?", fontsize=10)
+    _title(ax_r, "range against angle: how flat is the top?", fontsize=10)
     model = LinearAero(alpha=0.0, beta=beta)
     drawn = flights(model, tuple(np.radians(LIFT_ANGLES_DEG)))
     draw_trajectories(ax_t, drawn)
-    ax_t.set_title("flights (lift alone)", fontsize=10)
+    _title(ax_t, "flights (lift alone)", fontsize=10)
     looping = [math.degrees(th) for th, tr in drawn
                if not isinstance(tr, str) and float(np.min(tr.u)) < 0.0]
     message, note = "", ""
@@ -403,7 +648,7 @@ def update_lift(fig=None, *, beta=0.5):
     _fit_flights(ax_t, [tr for _, tr in drawn if not isinstance(tr, str)] + [best])
     ax_t.legend(fontsize=LEGEND_SIZE, loc="upper right", framealpha=0.85)
     if looping:
-        ax_t.set_title("flights (lift alone); loops backwards: "
+        _title(ax_t, "flights (lift alone); loops backwards: "
                        + ", ".join(f"{a:.0f}{DEG}" for a in looping), fontsize=10,
                        color=OKABE_ITO["vermillion"])
     alt = _fig_title(fig, f"Lift alone, β = {beta:g}: {T_OPT} = "
@@ -500,7 +745,7 @@ def update_combined(fig=None, *, alpha=0.3, r=1.0):
     ax_o.set_ylabel(THETA_OPT_LABEL)
     ax_o.legend(fontsize=LEGEND_SIZE, loc="lower left")
     ax_o.grid(alpha=0.3)
-    ax_o.set_title("optimum angle: Eq. 13 against numerical", fontsize=10)
+    _title(ax_o, "optimum angle: Eq. 13 against numerical", fontsize=10)
     # range against angle at the current point
     x, L = range_curve_deg(model, 0.0, 91)
     ax_r.plot(x, L, "-", color=PALETTE[2], lw=1.8, label=r"range $L(\theta)$",
@@ -526,7 +771,7 @@ def update_combined(fig=None, *, alpha=0.3, r=1.0):
     ax_r.set_ylabel(r"range $L$ (units of $q_i^2/g$)")
     ax_r.legend(fontsize=LEGEND_SIZE, loc="lower center")
     ax_r.grid(alpha=0.3)
-    ax_r.set_title(f"range at α = {alpha:g}, β = {beta:.3g}", fontsize=10)
+    _title(ax_r, f"range at α = {alpha:g}, β = {beta:.3g}", fontsize=10)
     alt = _fig_title(fig, f"Drag and lift, α = {alpha:g}, r = {r:g}: Eq. 13 gives "
                     rf"{eq13:.2f}{DEG}" + (rf", the numerical optimum is {opt.theta_deg:.2f}{DEG}"
                                            if opt is not None else ""))
@@ -594,7 +839,7 @@ def update_perturbation(fig=None, *, order=2, alpha=0.5, r=0.0):
     ax_o.set_ylabel(THETA_OPT_LABEL)
     ax_o.legend(fontsize=LEGEND_SIZE, loc="lower left")
     ax_o.grid(alpha=0.3)
-    ax_o.set_title(f"{T_OPT} series in α, r = {r:g}", fontsize=10)
+    _title(ax_o, f"{T_OPT} series in α, r = {r:g}", fontsize=10)
     errors = {}
     if numerical is not None:
         for k in range(order + 1):
@@ -612,7 +857,7 @@ def update_perturbation(fig=None, *, order=2, alpha=0.5, r=0.0):
     ax_e.set_xlabel("order of the series")
     ax_e.set_ylabel(r"|series $-$ numerical| (degrees)")
     ax_e.grid(alpha=0.3)
-    ax_e.set_title(f"error at α = {alpha:g}", fontsize=10)
+    _title(ax_e, f"error at α = {alpha:g}", fontsize=10)
     alt = _fig_title(fig, f"Perturbation series, order {order}, α = {alpha:g}, r = {r:g}: "
                     rf"{series:.3f}{DEG}"
                + (rf" vs numerical {numerical:.3f}{DEG}" if numerical is not None else ""))
@@ -657,7 +902,7 @@ def update_runup(fig=None, *, gamma=0.6, zeta=-0.3):
     ax_v.set_xlim(-0.15, max(tri["u"], gamma + 1.15) + 0.15)
     ax_v.set_ylim(-0.25, 1.15)
     ax_v.set_axis_off()
-    ax_v.set_title(f"velocity triangle at the optimum: ψ = {opt.psi_deg:.1f}{DEG}, "
+    _title(ax_v, f"velocity triangle at the optimum: ψ = {opt.psi_deg:.1f}{DEG}, "
                    f"θ = {opt.theta_deg:.1f}{DEG}, qᵢ = {opt.speed:.3f} w",
                    fontsize=9.5)
     g, psi, theta = _runup_curves(round(float(zeta), 12))
@@ -680,7 +925,7 @@ def update_runup(fig=None, *, gamma=0.6, zeta=-0.3):
     ax_g.set_ylabel("optimum angle (degrees)")
     ax_g.legend(fontsize=LEGEND_SIZE, loc="center right")
     ax_g.grid(alpha=0.3)
-    ax_g.set_title(f"optimum angles against run-up, ζ = {zeta:g} (units of w²/g)",
+    _title(ax_g, f"optimum angles against run-up, ζ = {zeta:g} (units of w²/g)",
                    fontsize=9.5)
     alt = _fig_title(fig, f"Run-up γ = {gamma:g}, ζ = {zeta:g}: project at "
                     f"ψ = {opt.psi_deg:.1f}{DEG}, leaving at θ = "
@@ -739,13 +984,18 @@ class Explorer(SavedView, widgets.VBox):
     controls : dict
         Control name -> ipywidgets control.
     figure : matplotlib.figure.Figure
-        The figure the update function draws into.
+        The figure the update function draws into, built once and kept (its axes too).  It
+        shows the last state drawn, which is not the current one when the current picture
+        came from the cache of the last :data:`PICTURE_CACHE` states.
     image : ipywidgets.Image
         The rendered picture (PNG).
     text : ipywidgets.HTML
         The numbers shown.
     result : dict
-        What the last update returned.
+        What the update returned for the current state.
+    timings : dict
+        How the current picture was made: ``cached``, or the seconds of ``update``,
+        ``draw`` and ``encode`` and the PNG's ``bytes``.
     """
 
     def __init__(self, name):
@@ -760,7 +1010,7 @@ class Explorer(SavedView, widgets.VBox):
         self.image = widgets.Image(format="png", layout=widgets.Layout(
             width="100%", max_width=f"{width}px", height="auto"))
         self.text = widgets.HTML()
-        self.result = {}
+        self.result, self.timings, self._pictures = {}, {}, {}
         rows = list(self.controls.values())
         cells = [self._cell(c, label_width) for c in self.spec.controls]
         box = widgets.GridBox(cells, layout=widgets.Layout(
@@ -785,13 +1035,7 @@ class Explorer(SavedView, widgets.VBox):
 
     def refresh(self):
         """Recompute and redraw for the current control values; returns the summary."""
-        try:
-            self.result = self.update_function(self.figure, **self.values())
-        except ProjlibError as exc:      # unexpected: show it rather than a stale picture
-            self.figure.clear()
-            _message(self.figure.add_subplot(), f"{type(exc).__name__}: {exc}")
-            self.result = {"message": str(exc)}
-        self.image.value = render_png(self.figure)
+        self.result, self.image.value = self.picture(tuple(self.values().items()))
         # The picture's alt text goes into the HTML line, hidden from sight but read by screen
         # readers: setting ``tooltip`` on an ``Image`` breaks its browser view (ipywidgets 8.1:
         # "Failed to create view for 'ImageView' ... updateTooltip").
@@ -804,6 +1048,32 @@ class Explorer(SavedView, widgets.VBox):
                            f"<span style='{VISUALLY_HIDDEN}'>Picture: {html(self.alt)}. </span>"
                            f"{html(line)}</div>")
         return self.result
+
+    def picture(self, state):
+        """(summary, PNG bytes) for ``state`` (control name, value) pairs: from the cache of
+        the last :data:`PICTURE_CACHE` states, else drawn (``timings`` says how long each
+        step took, in seconds: update, draw, encode, and the PNG's size in bytes)."""
+        if state in self._pictures:
+            self._pictures[state] = self._pictures.pop(state)     # most recently used last
+            self.timings = {"cached": True}
+            return self._pictures[state]
+        t0 = time.perf_counter()
+        try:
+            result = self.update_function(self.figure, **dict(state))
+        except ProjlibError as exc:      # unexpected: show it rather than a stale picture
+            self.figure.clear()
+            _message(self.figure.add_subplot(), f"{type(exc).__name__}: {exc}")
+            result = {"message": str(exc)}
+        t1 = time.perf_counter()
+        pixels = draw_figure(self.figure)
+        t2 = time.perf_counter()
+        png = encode_png(pixels)
+        self.timings = {"cached": False, "update": t1 - t0, "draw": t2 - t1,
+                        "encode": time.perf_counter() - t2, "bytes": len(png)}
+        self._pictures[state] = (result, png)
+        while len(self._pictures) > PICTURE_CACHE:
+            self._pictures.pop(next(iter(self._pictures)))
+        return result, png
 
     def _on_change(self, change):
         self.refresh()
