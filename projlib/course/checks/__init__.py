@@ -15,7 +15,7 @@ judges in its own process.
 >>> import math
 >>> import projlib as pl
 >>> check("01.1", 45.0)
-✗ 01.1: that is the level-ground optimum (zeta = 0); pass the landing height zeta = -0.3
+✗ 01.1: that is the level-ground optimum (zeta = 0); pass your landing height zeta
 >>> bool(check("01.1", pl.optimum_angle(pl.Vacuum(), zeta=-0.3).theta_deg))
 True
 """
