@@ -171,8 +171,8 @@ def test_baseline_interact_with_pyplot_into_an_output(lab, workdir, page, latenc
     pages.screenshot(page, box, screenshots / "baseline-interact.png")
 
 
-@pytest.mark.xfail(reason="issue 21 is open: on this 2-core machine 03's and 07's medians are over "
-                          "the 200 ms goal (320 and 409 ms in a quiet run); the table is printed",
+@pytest.mark.xfail(reason="issue 21 is open: on this 2-core machine 03's and 07's medians (and at "
+                          "times 01's, 04's) are over the 200 ms goal; the table is printed",
                    strict=False)
 def test_release_to_picture_meets_the_goal():
     """Runs last: every explorer's median release-to-picture latency (this run's samples) is at
