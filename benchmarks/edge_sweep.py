@@ -109,7 +109,8 @@ def hostile_values():
 def modules():
     """(label, module) of every public module the sweep walks."""
     return [("projlib", pl), ("sports", pl.sports), ("runup", pl.runup),
-            ("formulas", pl.formulas), ("perturbation", pl.perturbation), ("checks", pl.checks)]
+            ("formulas", pl.formulas), ("perturbation", pl.perturbation), ("lambert", pl.lambert),
+            ("checks", pl.checks)]
 
 
 def _measured():

@@ -27,13 +27,14 @@ _LAZY = {
     "formulas": ".paper.formulas",
     "runup": ".paper.runup",
     "perturbation": ".paper.perturbation",
+    "lambert": ".paper.lambert",
     "plotting": ".course.plotting",
     "widgets": ".course.widgets",
     "sports": ".sports",
     "checks": ".course.checks",
 }
 # the lazy names ``from projlib import *`` gives (checks is reached as pl.checks only)
-_STAR = ("formulas", "runup", "perturbation", "plotting", "widgets", "sports")
+_STAR = ("formulas", "runup", "perturbation", "lambert", "plotting", "widgets", "sports")
 
 
 def __getattr__(name):
