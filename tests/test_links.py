@@ -33,7 +33,8 @@ LESSON_WORD = re.compile(r"\b[Ll]essons? (0\d)\b")
 
 def _documents():
     docs = [ROOT / "README.md", ROOT / "notebooks" / "README.md", ERRATA,
-            ROOT / "docs" / "architecture.md", ROOT / "exercises" / "README.md"]
+            ROOT / "docs" / "architecture.md", ROOT / "docs" / "teaching.md",
+            ROOT / "exercises" / "README.md", ROOT / "exercises" / "README-students.md"]
     docs += sorted((ROOT / "benchmarks").glob("README.md"))
     docs += sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
     return [d for d in docs if d.exists()]
