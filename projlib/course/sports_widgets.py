@@ -12,7 +12,6 @@
 Physics comes from :mod:`projlib.sports`; this module only draws.
 """
 import math
-import time
 from functools import lru_cache
 
 import ipywidgets as widgets
@@ -27,11 +26,9 @@ from ..paper import runup
 from . import curves
 from .plotting import LEGEND_SIZE, OKABE_ITO, CourseFigure
 from .widgets import (
-    PICTURE_CACHE,
     VISUALLY_HIDDEN,
     SavedView,
-    draw_figure,
-    encode_png,
+    cached_picture,
     html,
     two_axes,
 )
@@ -387,22 +384,8 @@ class SportsExplorer(SavedView, widgets.VBox):
         """Redraw for the current values (or take the picture of a recent state from the
         cache); returns the numbers shown.  ``timings``: seconds of update, draw, encode."""
         state = tuple(self.values().items())
-        if state in self._pictures:
-            self._pictures[state] = self._pictures.pop(state)
-            self.timings = {"cached": True}
-        else:
-            t0 = time.perf_counter()
-            result = update_sports(self.figure, **dict(state))
-            t1 = time.perf_counter()
-            pixels = draw_figure(self.figure)
-            t2 = time.perf_counter()
-            png = encode_png(pixels)
-            self.timings = {"cached": False, "update": t1 - t0, "draw": t2 - t1,
-                            "encode": time.perf_counter() - t2, "bytes": len(png)}
-            self._pictures[state] = (result, png)
-            while len(self._pictures) > PICTURE_CACHE:
-                self._pictures.pop(next(iter(self._pictures)))
-        self.result, self.image.value = self._pictures[state]
+        (self.result, self.image.value), self.timings = cached_picture(
+            self._pictures, state, self.figure, update_sports)
         line = _summary(self.result)
         self.alt = f"Flights of the {self.sport.value} in metres: {line}"
         self.text.value = (f"<div style='font-size:0.95em; line-height:1.5'>"

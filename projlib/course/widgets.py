@@ -131,6 +131,29 @@ def _toggle(name, label, options, default, help=""):
 _MARGINS = {"left": 0.085, "right": 0.985, "bottom": 0.13, "top": 0.84, "wspace": 0.3}
 
 
+def cached_picture(pictures, state, figure, update):
+    """((result, PNG bytes), timings) for ``state`` (control name, value) pairs.
+
+    ``pictures`` keeps the last :data:`PICTURE_CACHE` states, most recently used last; a
+    state not in it is drawn: ``update(figure, **state)``, then the figure drawn and encoded
+    (timings in seconds: update, draw, encode, and the PNG's size in bytes)."""
+    if state in pictures:
+        pictures[state] = pictures.pop(state)
+        return pictures[state], {"cached": True}
+    t0 = time.perf_counter()
+    result = update(figure, **dict(state))
+    t1 = time.perf_counter()
+    pixels = draw_figure(figure)
+    t2 = time.perf_counter()
+    png = encode_png(pixels)
+    timings = {"cached": False, "update": t1 - t0, "draw": t2 - t1,
+               "encode": time.perf_counter() - t2, "bytes": len(png)}
+    pictures[state] = (result, png)
+    while len(pictures) > PICTURE_CACHE:
+        pictures.pop(next(iter(pictures)))
+    return pictures[state], timings
+
+
 def new_figure(name):
     """An empty Figure of the size explorer ``name`` uses (fixed margins, no layout engine)."""
     fig = CourseFigure(figsize=SPECS[name].figsize, dpi=WIDGET_DPI)
@@ -1053,27 +1076,16 @@ class Explorer(SavedView, widgets.VBox):
         """(summary, PNG bytes) for ``state`` (control name, value) pairs: from the cache of
         the last :data:`PICTURE_CACHE` states, else drawn (``timings`` says how long each
         step took, in seconds: update, draw, encode, and the PNG's size in bytes)."""
-        if state in self._pictures:
-            self._pictures[state] = self._pictures.pop(state)     # most recently used last
-            self.timings = {"cached": True}
-            return self._pictures[state]
-        t0 = time.perf_counter()
+        picture, self.timings = cached_picture(self._pictures, state, self.figure, self._update)
+        return picture
+
+    def _update(self, figure, **values):
         try:
-            result = self.update_function(self.figure, **dict(state))
+            return self.update_function(figure, **values)
         except ProjlibError as exc:      # unexpected: show it rather than a stale picture
-            self.figure.clear()
-            _message(self.figure.add_subplot(), f"{type(exc).__name__}: {exc}")
-            result = {"message": str(exc)}
-        t1 = time.perf_counter()
-        pixels = draw_figure(self.figure)
-        t2 = time.perf_counter()
-        png = encode_png(pixels)
-        self.timings = {"cached": False, "update": t1 - t0, "draw": t2 - t1,
-                        "encode": time.perf_counter() - t2, "bytes": len(png)}
-        self._pictures[state] = (result, png)
-        while len(self._pictures) > PICTURE_CACHE:
-            self._pictures.pop(next(iter(self._pictures)))
-        return result, png
+            figure.clear()
+            _message(figure.add_subplot(), f"{type(exc).__name__}: {exc}")
+            return {"message": str(exc)}
 
     def _on_change(self, change):
         self.refresh()
