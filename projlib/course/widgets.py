@@ -1105,9 +1105,6 @@ def html(text):
             .replace("'", "&#39;").replace('"', "&quot;"))
 
 
-_html = html        # the old name: tests/test_widgets.py still calls W._html (remove with it)
-
-
 def vacuum_explorer():
     """Lesson 01: launch angle and landing height; the Eq. 10 optimum marked."""
     return Explorer("vacuum")

@@ -114,9 +114,8 @@ def written_answer(assignment, submitted, manual):
 
 
 # ------------------------------------------------------------------ the merged cells
-def _grade_id_of(cell, assignment, by_cell_id, checks):
+def _grade_id_of(cell, known, by_cell_id, checks):
     gid = _meta(cell).get("grade_id")
-    known = {c["grade_id"] for c in assignment.cells if c["grade_id"]}
     if gid in known:
         return gid
     if cell.get("id") in by_cell_id:
@@ -134,9 +133,10 @@ def _merge(assignment, submitted):
     checks = {e.id: e.grade_id for e in assignment.exercises}
     position = {c["grade_id"]: i for i, c in enumerate(assignment.cells) if c["grade_id"]}
     locked = {c["grade_id"]: c for c in assignment.cells if c["locked"] and c["grade_id"]}
+    known = set(position)
     out, seen, anchor = [], set(), -1
     for label, cell in enumerate(submitted["cells"], 1):
-        gid = _grade_id_of(cell, assignment, by_cell_id, checks)
+        gid = _grade_id_of(cell, known, by_cell_id, checks)
         anchor = position.get(gid, anchor)
         if gid in locked:
             if gid not in seen and locked[gid]["cell_type"] == "code":
