@@ -159,6 +159,20 @@ def test_the_checker_reports_the_line():
 
 # --- the package ----------------------------------------------------------------------
 
+#: The one module allowed another library's private names, and which: the explorers' text
+#: cache builds on matplotlib's Agg text internals (guarded at run time by a pixel probe and a
+#: fallback to the plain renderer; tests/test_agg_text.py compares the pixels).
+PRIVATE_ALLOWED = {
+    "projlib/course/agg_text.py": {"_draw_text_glyphs_and_boxes", "_layout", "_set_transform",
+                                   "_render_glyph"},
+}
+
+
+def _allowed(line):
+    path, _, message = line.split(":", 2)
+    return message.rsplit(".", 1)[-1].split()[0] in PRIVATE_ALLOWED.get(path, ())
+
+
 def test_no_projlib_module_takes_another_modules_private_names():
-    found = violations_under(PACKAGE)
+    found = [line for line in violations_under(PACKAGE) if not _allowed(line)]
     assert not found, "private names used across modules:\n" + "\n".join(found)

@@ -57,7 +57,8 @@ def test_range_curve_is_smooth_and_cached():
     p = sports.PRESETS["baseball (batted)"]
     d_kw = {"air": sports.Air(), "spin": 2000.0, "release_height": 1.0}
     a, r = sw._curve(p, 46.0, d_kw, 0.0, None, "quadratic")
-    assert len(a) == sw.CURVE_POINTS and a[1] - a[0] == pytest.approx(1.0)
+    assert len(a) == sw.CURVE_POINTS and a[1] - a[0] == pytest.approx(2.0)
     assert sw._curve(p, 46.0, d_kw, 0.0, None, "quadratic")[1] is r        # cached
-    f = sports.flight(p, 46.0, float(a[30]), **d_kw)
-    assert r[30] == pytest.approx(f.range, rel=1e-9)
+    for k in (5, 15, 30):   # integrated to CURVE_RTOL: within 1e-6 of the library's flight
+        f = sports.flight(p, 46.0, float(a[k]), **d_kw)
+        assert r[k] == pytest.approx(f.range, rel=1e-6)

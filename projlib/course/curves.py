@@ -32,9 +32,11 @@ def readonly(*arrays):
     return tuple(out)
 
 
-def range_curve(model, thetas, zeta=0.0):
+def range_curve(model, thetas, zeta=0.0, rtol=None):
     """Range at each launch angle (radians), NaN where the flight never comes down to zeta
     or was given up (a flight past MAX_FLIGHT_STEPS, the curve past MAX_CURVE_STEPS).
+    ``rtol`` loosens the integrations (default: the library's RTOL), for a curve that is
+    only drawn.
 
     Uses the closed forms where they are exact (vacuum: L_0; lift alone with
     zeta = 0: Eq. 15 with the continuous branch) and :func:`projlib.flight_range`
@@ -56,7 +58,7 @@ def range_curve(model, thetas, zeta=0.0):
         theta = check_angle("thetas", float(th))
         if budget <= 0:
             break                       # given up: the rest stays NaN (MAX_CURVE_STEPS)
-        res = land(model, complex(math.cos(theta), math.sin(theta)), zeta,
+        res = land(model, complex(math.cos(theta), math.sin(theta)), zeta, rtol=rtol,
                     max_steps=min(MAX_FLIGHT_STEPS, budget))
         budget -= res.steps
         if res.lands:                   # else no landing, or given up (MAX_FLIGHT_STEPS)
@@ -65,11 +67,11 @@ def range_curve(model, thetas, zeta=0.0):
 
 
 @lru_cache(maxsize=256)
-def range_curve_deg(model, zeta=0.0, n=181):
+def range_curve_deg(model, zeta=0.0, n=181, rtol=None):
     """(angles in degrees from 0 to 90, ranges) on ``n`` equally spaced angles; cached per
-    (model, zeta, n).  Read-only arrays."""
+    (model, zeta, n, rtol).  Read-only arrays."""
     th = np.linspace(0.0, math.pi / 2, n)
-    return readonly(np.degrees(th), range_curve(model, th, zeta))
+    return readonly(np.degrees(th), range_curve(model, th, zeta, rtol))
 
 
 def angle_losses(model, zeta=0.0, offsets_deg=(-5.0, -2.0, 2.0, 5.0), opt=None):

@@ -266,8 +266,12 @@ def _scaled_runup(p, speed):
     return p.runup_speed * f, p.projection_speed * f
 
 
-#: Angles of the range curve: every 1 degree (the optimum itself is marked exactly).
-CURVE_POINTS = 91
+#: Angles of the range curve: every 2 degrees (the optimum itself is marked exactly; a chord
+#: of 2 degrees departs from the curve by under 0.1 % of the range, a fraction of a pixel).
+CURVE_POINTS = 46
+#: The curve is only drawn: its flights are integrated to this relative tolerance (ranges
+#: within about 1e-6 of the library's; each flight about 1.5 times faster).
+CURVE_RTOL = 1e-8
 #: With a run-up the speed changes with the angle, so every angle is its own flight: fewer.
 RUNUP_CURVE_POINTS = 46
 
@@ -289,7 +293,7 @@ def _curve_cached(p, speed, air, spin, release_height, gamma, w, model):
     if gamma == 0.0:
         d = sports.dimensionless(p, speed, **d_kw)
         angles, ranges = curves.range_curve_deg(sports.make_model(model, d), d.zeta,
-                                                CURVE_POINTS)
+                                                CURVE_POINTS, CURVE_RTOL)
         return curves.readonly(angles, ranges * d.length_unit)
     from ..paper import runup
     top = math.degrees(runup.max_launch_angle(gamma)) - 1e-6

@@ -45,7 +45,6 @@ from functools import lru_cache
 import ipywidgets as widgets
 import numpy as np
 from matplotlib import rcParams
-from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.ticker import AutoLocator, FixedLocator
 from matplotlib.transforms import Bbox
 from PIL import Image
@@ -54,6 +53,7 @@ from ..errors import ParameterError, ProjlibError
 from ..flight import flight_range
 from ..models import LinearAero, QuadraticAero, Vacuum
 from ..paper import formulas, runup
+from .agg_text import TextCachingCanvas
 from .curves import flights, optimum_or_message, range_curve_deg
 from .plotting import (
     DEG,
@@ -220,8 +220,8 @@ def draw_figure(fig, layered=None):
     those of a plain ``canvas.draw()`` (``benchmarks/widgets_bench.py --split`` and
     tests/test_widgets.py compare them).
     """
-    if not isinstance(fig.canvas, FigureCanvasAgg):
-        FigureCanvasAgg(fig)
+    if not isinstance(fig.canvas, TextCachingCanvas):
+        TextCachingCanvas(fig)
     canvas = fig.canvas
     if not (LAYERED_DRAW if layered is None else layered):
         canvas.draw()
