@@ -262,3 +262,63 @@ def test_lift_explorer_has_landing_height_and_drag():
     assert low["theta_opt_deg"] < level["theta_opt_deg"] and low["range_opt"] > level["range_opt"]
     none = W.update_lift(None, beta=2.0, zeta=0.4, alpha=1.0)
     assert none["theta_opt_deg"] is None and none["message"]
+
+
+def _browser_drag(explorer, name, values, pause_s):
+    """Send ``values`` to control ``name`` as the browser does (ipywidgets' set_state, in the
+    kernel's running event loop), ``pause_s`` apart; wait until the explorer is done.  Returns
+    the values whose pictures were shown, in order."""
+    import asyncio
+    shown = []
+    show = explorer._show
+
+    def record(picture, timings):
+        show(picture, timings)
+        shown.append(explorer.values()[name] if explorer._state() == explorer._job_state
+                     else None)
+
+    explorer._show = record
+
+    async def drag():
+        for v in values:
+            explorer.controls[name].set_state({"value": v})
+            await asyncio.sleep(pause_s)
+        while explorer._job is not None:
+            await asyncio.sleep(0.005)
+
+    asyncio.run(drag())
+    return shown
+
+
+def test_a_fast_browser_drag_shows_the_released_value_and_gives_up_stale_pictures():
+    """Latest value wins: values that arrive while a picture is being made (a drag faster
+    than the kernel draws) are drawn once, at the newest; the last picture is the released
+    value's, and its numbers are that value's."""
+    explorer = W.runup_explorer()
+    values = [round(0.1 + 0.05 * k, 2) for k in range(30)]
+    shown = _browser_drag(explorer, "gamma", values, pause_s=0.002)
+    assert explorer.result["gamma"] == values[-1]
+    assert explorer._state() == tuple(explorer.values().items())
+    assert 1 <= len(shown) < len(values) / 2, f"pictures for {len(shown)} of {len(values)}"
+    assert explorer.timings and explorer.result["psi_deg"] == pytest.approx(
+        W.update_runup(None, gamma=values[-1], zeta=-0.3)["psi_deg"])
+
+
+def test_a_slow_browser_drag_shows_a_picture_for_every_value():
+    explorer = W.runup_explorer()
+    values = [0.7, 0.9, 1.1]
+    _browser_drag(explorer, "gamma", values, pause_s=0.3)
+    assert explorer.result["gamma"] == 1.1
+    states = [dict(s)["gamma"] for s in explorer._pictures]
+    assert states[-3:] == values
+
+
+def test_a_change_made_by_python_is_drawn_at_once_even_in_an_event_loop():
+    import asyncio
+    explorer = W.runup_explorer()
+
+    async def set_it():
+        explorer.controls["gamma"].value = 1.5
+        return explorer.result["gamma"]
+
+    assert asyncio.run(set_it()) == 1.5

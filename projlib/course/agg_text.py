@@ -40,6 +40,7 @@ MAX_ENTRIES = 50_000
 
 _GLYPHS = {}
 _LAYOUTS = {}
+_HEIGHTS = {}
 
 
 def cache_info():
@@ -60,7 +61,28 @@ def _font_key(prop):
 
 
 class TextCachingRenderer(RendererAgg):
-    """``RendererAgg`` that draws text from its caches of layouts and glyph bitmaps."""
+    """``RendererAgg`` that draws text from its caches of layouts and glyph bitmaps, and
+    keeps each font's height metrics (which ``Text`` asks for on every layout)."""
+
+    def _get_font_height_metrics(self, prop):
+        """(ascent, descent, line gap) in pixels, as ``Text._get_layout`` computes them from
+        the font's OS/2 or hhea table when the renderer has no such method; kept per font."""
+        key = (_font_key(prop), self.dpi)
+        if key not in _HEIGHTS:
+            font = self._prepare_font(prop)
+            metrics = (None, None, None)
+            for table, gap, ascent, descent in (
+                    ("OS/2", "sTypoLineGap", "sTypoAscender", "sTypoDescender"),
+                    ("hhea", "lineGap", "ascent", "descent")):
+                found = font.get_sfnt_table(table)
+                if found is not None:
+                    units = font.get_sfnt_table("head")["unitsPerEm"]     # matplotlib's
+                    scale = 1 / units * prop.get_size_in_points() * self.dpi / 72   # order
+                    metrics = (found[ascent] * scale, -found[descent] * scale,
+                               found[gap] * scale)
+                    break
+            _bounded(_HEIGHTS)[key] = metrics
+        return _HEIGHTS[key]
 
     def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
         if ismath or not usable():

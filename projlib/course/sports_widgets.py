@@ -35,11 +35,11 @@ from .plotting import (
 )
 from .widgets import (
     CONTROL_WIDTH,
-    VISUALLY_HIDDEN,
+    LatestValueWins,
     SavedView,
-    cached_picture,
     description_width,
-    html,
+    numbers_html,
+    picture_steps,
     two_axes,
 )
 
@@ -393,7 +393,7 @@ def _summary(r):
     return " · ".join(parts)
 
 
-class SportsExplorer(SavedView, widgets.VBox):
+class SportsExplorer(LatestValueWins, SavedView, widgets.VBox):
     """The lesson-07 explorer: a sport dropdown, speed, altitude, release height, spin."""
 
     name = "real sports"
@@ -442,26 +442,26 @@ class SportsExplorer(SavedView, widgets.VBox):
     def values(self):
         return {"sport": self.sport.value, **{k: w.value for k, w in self.controls.items()}}
 
-    def refresh(self):
-        """Redraw for the current values (or take the picture of a recent state from the
-        cache); returns the numbers shown.  ``timings``: seconds of update, draw, encode."""
-        state = tuple(self.values().items())
-        (self.result, self.image.value), self.timings = cached_picture(
-            self._pictures, state, self.figure, update_sports)
+    def _state(self):
+        return tuple(self.values().items())
+
+    def _picture_steps(self, state):
+        return picture_steps(self._pictures, state, self.figure, update_sports)
+
+    def _show(self, picture, timings):
+        """Show a picture and its numbers (``timings``: seconds of update, draw, encode)."""
+        (self.result, self.image.value), self.timings = picture, timings
         line = _summary(self.result)
         self.alt = f"Flights of the {self.sport.value} in metres: {line}"
-        self.text.value = (f"<div style='font-size:0.95em; line-height:1.5'>"
-                           f"<span style='{VISUALLY_HIDDEN}'>Picture: {html(self.alt)}. </span>"
-                           f"{html(line)}</div>")
-        return self.result
+        self.text.value = numbers_html(self.alt, line, self.timings)
 
     def _on_sport(self, change):
         self._load_preset()
-        self.refresh()
+        self._changed(change)
 
     def _on_change(self, change):
         if not self._quiet:
-            self.refresh()
+            self._changed(change)
 
 
 def sports_explorer(sport="baseball (batted)"):

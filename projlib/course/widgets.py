@@ -35,9 +35,11 @@ landing height above the apex) is shown as a message on the figure and in
 the returned dict's ``"message"``, never as a silent NaN: numbers that do not
 exist are ``None``.
 """
+import asyncio
 import base64
 import io
 import math
+import os
 import time
 from dataclasses import dataclass
 from functools import lru_cache
@@ -75,8 +77,9 @@ from .plotting import (
 )
 
 __all__ = [
-    "Control", "ExplorerSpec", "SavedView", "SPECS", "CONTROLS", "UPDATES", "BUILDERS", "Explorer", "new_figure", "render_png",
-    "summary_text",
+    "Control", "ExplorerSpec", "SavedView", "LatestValueWins", "GIVE_UP_WITHIN_S",
+    "picture_steps", "finish", "SPECS", "CONTROLS", "UPDATES", "BUILDERS", "Explorer", "new_figure", "render_png",
+    "summary_text", "numbers_html", "TIMINGS_ENV",
     "update_vacuum", "update_drag", "update_lift", "update_combined",
     "update_perturbation", "update_runup",
     "vacuum_explorer", "drag_explorer", "lift_explorer", "combined_explorer",
@@ -150,27 +153,47 @@ def _toggle(name, label, options, default, help=""):
 _MARGINS = {"left": 0.085, "right": 0.985, "bottom": 0.13, "top": 0.84, "wspace": 0.3}
 
 
-def cached_picture(pictures, state, figure, update):
-    """((result, PNG bytes), timings) for ``state`` (control name, value) pairs.
-
-    ``pictures`` keeps the last :data:`PICTURE_CACHE` states, most recently used last; a
-    state not in it is drawn: ``update(figure, **state)``, then the figure drawn and encoded
-    (timings in seconds: update, draw, encode, and the PNG's size in bytes)."""
+def picture_steps(pictures, state, figure, update):
+    """:func:`cached_picture` in steps: a generator that yields after the update and after the
+    Agg draw (where an explorer may give up a picture whose controls have moved on, see
+    :class:`LatestValueWins`) and returns ((result, PNG bytes), timings)."""
     if state in pictures:
         pictures[state] = pictures.pop(state)
         return pictures[state], {"cached": True}
     t0 = time.perf_counter()
     result = update(figure, **dict(state))
     t1 = time.perf_counter()
-    pixels = draw_figure(figure)
+    yield
     t2 = time.perf_counter()
+    pixels = draw_figure(figure)
+    t3 = time.perf_counter()
+    yield
+    t4 = time.perf_counter()
     png = encode_png(pixels)
-    timings = {"cached": False, "update": t1 - t0, "draw": t2 - t1,
-               "encode": time.perf_counter() - t2, "bytes": len(png)}
+    timings = {"cached": False, "update": t1 - t0, "draw": t3 - t2,
+               "encode": time.perf_counter() - t4, "bytes": len(png)}
     pictures[state] = (result, png)
     while len(pictures) > PICTURE_CACHE:
         pictures.pop(next(iter(pictures)))
     return pictures[state], timings
+
+
+def finish(steps):
+    """Run a generator of steps to its end; its return value."""
+    while True:
+        try:
+            next(steps)
+        except StopIteration as done:
+            return done.value
+
+
+def cached_picture(pictures, state, figure, update):
+    """((result, PNG bytes), timings) for ``state`` (control name, value) pairs.
+
+    ``pictures`` keeps the last :data:`PICTURE_CACHE` states, most recently used last; a
+    state not in it is drawn: ``update(figure, **state)``, then the figure drawn and encoded
+    (timings in seconds: update, draw, encode, and the PNG's size in bytes)."""
+    return finish(picture_steps(pictures, state, figure, update))
 
 
 def new_figure(name):
@@ -1104,7 +1127,84 @@ class SavedView:
         return data
 
 
-class Explorer(SavedView, widgets.VBox):
+#: While the last picture shown is younger than this (seconds), a picture whose controls have
+#: moved on while it was being made is given up at its next step for the newest values; an
+#: older one is finished first, so that a drag keeps showing pictures.
+GIVE_UP_WITHIN_S = 0.1
+#: The pause between two steps of a picture (seconds): a few turns of the event loop with
+#: nothing of the explorer's to run, in which the kernel reads the messages that came (a
+#: message takes several turns of the loop to reach the widget).
+STEP_PAUSE_S = 0.002
+
+
+def _from_browser(change):
+    """Whether a trait change was sent by the browser (ipywidgets holds the property's lock
+    while it applies the browser's state) rather than made by Python code."""
+    return change["name"] in getattr(change["owner"], "_property_lock", {})
+
+
+def _running_loop():
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:                # no event loop (a script, pytest): draw at once
+        return None
+
+
+class LatestValueWins:
+    """How an explorer answers its controls; the class has ``_state()`` (the controls'
+    values), ``_picture_steps(state)`` (:func:`picture_steps`) and ``_show(picture, timings)``.
+
+    A change made by Python code is drawn at once (``refresh``).  A change from the browser
+    is drawn by the kernel's event loop, one step at a time (update, draw, encode), so that
+    the changes that arrive meanwhile are read between the steps: the picture under way is
+    given up for the newest values when the controls have moved on and the last picture is
+    younger than :data:`GIVE_UP_WITHIN_S`.  The picture after a release is the released
+    value's, and it waits for at most one step of a stale one, not for all of it."""
+
+    _job = None
+    _shown_at = 0.0
+
+    def refresh(self):
+        """Draw the current values now (a picture under way is given up); the summary."""
+        self._job = None
+        self._show(*finish(self._picture_steps(self._state())))
+        return self.result
+
+    def _changed(self, change):
+        loop = _running_loop() if _from_browser(change) else None
+        if loop is None:
+            self.refresh()
+        elif self._job is None:
+            self._start(loop)
+
+    def _start(self, loop):
+        self._job_state = self._state()
+        self._job = self._picture_steps(self._job_state)
+        loop.call_later(STEP_PAUSE_S, self._work, loop, self._job)
+
+    def _work(self, loop, job):
+        if job is not self._job:                 # given up (a refresh, or newer values)
+            return
+        if (self._state() != self._job_state
+                and time.perf_counter() - self._shown_at < GIVE_UP_WITHIN_S):
+            self._start(loop)
+            return
+        try:
+            next(job)
+        except StopIteration as done:
+            self._job = None
+            self._show(*done.value)
+            self._shown_at = time.perf_counter()
+            if self._state() != self._job_state:
+                self._start(loop)
+            return
+        except BaseException:
+            self._job = None                     # the next change starts afresh
+            raise
+        loop.call_later(STEP_PAUSE_S, self._work, loop, job)
+
+
+class Explorer(LatestValueWins, SavedView, widgets.VBox):
     """An explorer: controls, the picture and its numbers, in a VBox.
 
     Attributes
@@ -1163,9 +1263,14 @@ class Explorer(SavedView, widgets.VBox):
         """The current control values, as the update function's keyword arguments."""
         return {k: w.value for k, w in self.controls.items()}
 
-    def refresh(self):
-        """Recompute and redraw for the current control values; returns the summary."""
-        self.result, self.image.value = self.picture(tuple(self.values().items()))
+    def _state(self):
+        return tuple(self.values().items())
+
+    def _picture_steps(self, state):
+        return picture_steps(self._pictures, state, self.figure, self._update)
+
+    def _show(self, picture, timings):
+        (self.result, self.image.value), self.timings = picture, timings
         # The picture's alt text goes into the HTML line, hidden from sight but read by screen
         # readers: setting ``tooltip`` on an ``Image`` breaks its browser view (ipywidgets 8.1:
         # "Failed to create view for 'ImageView' ... updateTooltip").
@@ -1174,16 +1279,13 @@ class Explorer(SavedView, widgets.VBox):
             line = summary_text(self.name, self.result)
         except (KeyError, TypeError, ValueError):
             line = self.result.get("message", "")
-        self.text.value = (f"<div style='font-size:0.95em; line-height:1.5'>"
-                           f"<span style='{VISUALLY_HIDDEN}'>Picture: {html(self.alt)}. </span>"
-                           f"{html(line)}</div>")
-        return self.result
+        self.text.value = numbers_html(self.alt, line, self.timings)
 
     def picture(self, state):
         """(summary, PNG bytes) for ``state`` (control name, value) pairs: from the cache of
         the last :data:`PICTURE_CACHE` states, else drawn (``timings`` says how long each
         step took, in seconds: update, draw, encode, and the PNG's size in bytes)."""
-        picture, self.timings = cached_picture(self._pictures, state, self.figure, self._update)
+        picture, self.timings = finish(self._picture_steps(state))
         return picture
 
     def _update(self, figure, **values):
@@ -1195,7 +1297,7 @@ class Explorer(SavedView, widgets.VBox):
             return {"message": str(exc)}
 
     def _on_change(self, change):
-        self.refresh()
+        self._changed(change)
 
 
 #: What a saved notebook shows in place of an explorer until it is run.
@@ -1204,6 +1306,26 @@ NOT_RUN = "Run the notebook (Run ▸ Run All Cells) to use this explorer"
 #: CSS that hides text from sight but not from screen readers.
 VISUALLY_HIDDEN = ("position:absolute; width:1px; height:1px; overflow:hidden; "
                     "clip:rect(0 0 0 0); white-space:nowrap")
+
+
+#: With this environment variable set (the browser suite sets it in JupyterLab's and Voilà's
+#: kernels), the line of numbers says how its picture was made: ``data-update-ms``,
+#: ``data-draw-ms``, ``data-encode-ms``, ``data-bytes`` or ``data-cached``.  Off by default,
+#: so that a saved notebook's widget state does not change with the machine's speed.
+TIMINGS_ENV = "PROJLIB_EXPLORER_TIMINGS"
+
+
+def numbers_html(alt, line, timings=None):
+    """The explorer's line of numbers (HTML): the picture's alt text, visually hidden but read
+    by screen readers, then ``line``; with :data:`TIMINGS_ENV` set, ``timings`` as data-*."""
+    attrs = ""
+    if timings and os.environ.get(TIMINGS_ENV):
+        attrs = "".join(f" data-{k}-ms='{1e3 * v:.1f}'" for k, v in timings.items()
+                        if k in ("update", "draw", "encode"))
+        attrs += (f" data-bytes='{timings['bytes']}'" if "bytes" in timings else "")
+        attrs += " data-cached='1'" if timings.get("cached") else ""
+    return (f"<div style='font-size:0.95em; line-height:1.5'{attrs}>"
+            f"<span style='{VISUALLY_HIDDEN}'>Picture: {html(alt)}. </span>{html(line)}</div>")
 
 
 def html(text):

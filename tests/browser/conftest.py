@@ -68,7 +68,8 @@ class Server:
         path = os.pathsep.join([str(ROOT)] + [p for p in [os.environ.get("PYTHONPATH")] if p])
         env = dict(os.environ, HOME=str(home), MPLBACKEND="Agg", PYTHONUNBUFFERED="1",
                    JUPYTERLAB_SETTINGS_DIR=str(settings), PYTHONPATH=path,
-                   JUPYTER_CONFIG_PATH=str(ROOT / "jupyter" / "student"))   # as make lab
+                   JUPYTER_CONFIG_PATH=str(ROOT / "jupyter" / "student"),   # as make lab
+                   PROJLIB_EXPLORER_TIMINGS="1")  # the explorers say how long a picture took
         for name in ("JUPYTER_CONFIG_DIR", "JUPYTER_DATA_DIR", "JUPYTER_RUNTIME_DIR"):
             env.pop(name, None)
         env.update(extra_env or {})
@@ -282,6 +283,12 @@ def latency_rows(log):
         row = {"explorer": name, "kind": kind, "n": len(s),
                "median_ms": round(statistics.median(ms), 1), "worst_ms": round(max(ms), 1),
                "noise_ms": round(_noise(ms), 1)}
+        split = [x for x in s if "kernel_ms" in x]
+        if split:                      # the final picture's own time in the kernel, the rest
+            for key in ("update_ms", "draw_ms", "encode_ms", "kernel_ms"):
+                row[key] = round(statistics.median(x[key] for x in split), 1)
+            row["rest_ms"] = round(statistics.median(x["ms"] - x["kernel_ms"] for x in split), 1)
+            row["after_release"] = statistics.median(x["after_release"] for x in split)
         rates = [x["pictures_per_s"] for x in s if "pictures_per_s" in x]
         if rates:
             row["pictures_per_s"] = min(rates)
@@ -351,6 +358,19 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
     for r in rows:
         tr.write_line(f"{r['explorer']:<36}{r['n']:>4}{r['median_ms']:>8.0f}"
                       f"{r['worst_ms']:>7.0f}{r['noise_ms']:>7.0f}  {_verdict(r, baseline)}")
+    split = [r for r in rows if "kernel_ms" in r]
+    if split:
+        tr.write_line("where the time goes, medians (ms): the final picture in the kernel "
+                      "(update: physics and drawing commands; draw: Agg; encode: PNG), and the "
+                      "rest of release -> picture (a picture of a value the drag passed still "
+                      "being drawn, the transfer, the browser showing it); pictures after the "
+                      "release")
+        tr.write_line(f"{'explorer':<36}{'update':>8}{'draw':>6}{'encode':>7}{'kernel':>7}"
+                      f"{'rest':>6}{'after':>6}")
+        for r in split:
+            tr.write_line(f"{r['explorer']:<36}{r['update_ms']:>8.1f}{r['draw_ms']:>6.1f}"
+                          f"{r['encode_ms']:>7.1f}{r['kernel_ms']:>7.1f}{r['rest_ms']:>6.0f}"
+                          f"{r['after_release']:>6.1f}")
     if RUN_ALL:
         tr.write_line("Run All Cells to every cell run, every explorer's first picture drawn (s): "
                       + ", ".join(f"{k[:2]} {v:.1f}" for k, v in sorted(RUN_ALL.items())))

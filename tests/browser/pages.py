@@ -172,6 +172,19 @@ def _wait_picture(page, timeout=20.0, quiet=QUIET_S):
     return None
 
 
+def kernel_timings(explorer):
+    """How the explorer's current picture was made, from its line of numbers (the kernel writes
+    them with PROJLIB_EXPLORER_TIMINGS set): {"update_ms", "draw_ms", "encode_ms",
+    "kernel_ms"}, all 0 for a picture from the explorer's cache; {} when not written."""
+    found = explorer.evaluate("""e => { const d = e.querySelector('.widget-html [data-cached], '
+        + '.widget-html [data-draw-ms]'); return d ? Object.assign({}, d.dataset) : null; }""")
+    if not found:
+        return {}
+    out = {f"{k}_ms": float(found.get(f"{k}Ms", 0.0)) for k in ("update", "draw", "encode")}
+    out["kernel_ms"] = round(sum(out.values()), 1)
+    return out
+
+
 def pictures_shown(page):
     """Times (ms, page clock) of the pictures shown since the last arming, and the release."""
     return page.evaluate("() => ({shown: window.__projlib.shown, "

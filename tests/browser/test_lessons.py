@@ -46,7 +46,8 @@ def exercise(page, explorer, label, latency, shots, stem):
             if ms is None:
                 problems.append(f"{label}: moving {kind} {name!r} did not change the picture")
                 break
-            samples.append({"control": name, "ms": round(ms, 1), **pages.LAST_MOVE})
+            samples.append({"control": name, "ms": round(ms, 1), **pages.LAST_MOVE,
+                            **pages.kernel_timings(explorer)})
     pages.screenshot(page, explorer, shots / f"{stem}-after.png")
     return problems
 
@@ -256,7 +257,18 @@ def test_release_to_picture_meets_the_goal():
     slow = [f"{r['explorer']}: median {r['median_ms']:.0f} ms > {GOAL_MEDIAN_MS:.0f} ms "
             f"+ noise {r['noise_ms']:.0f} ms" for r in rows
             if r["median_ms"] > GOAL_MEDIAN_MS + r["noise_ms"]]
+    baseline = next((r for r in latency_rows(LATENCY) if r["kind"] == "baseline"), None)
+    if baseline is not None:       # and at least BASELINE_FACTOR times faster than the baseline
+        limit = baseline["median_ms"] / BASELINE_FACTOR
+        slow += [f"{r['explorer']}: median {r['median_ms']:.0f} ms > baseline "
+                 f"{baseline['median_ms']:.0f} ms / {BASELINE_FACTOR} + noise "
+                 f"{r['noise_ms']:.0f} ms" for r in rows
+                 if r["median_ms"] > limit + r["noise_ms"]]
     assert not slow, "\n".join(slow)
+
+
+#: How many times faster than the interact + pyplot baseline an explorer must answer.
+BASELINE_FACTOR = 3
 
 
 def test_accessibility_of_every_lesson_after_run_all():
