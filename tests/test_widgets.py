@@ -264,9 +264,15 @@ def test_lift_explorer_has_landing_height_and_drag():
     assert none["theta_opt_deg"] is None and none["message"]
 
 
+@pytest.fixture
+def from_browser(monkeypatch):
+    """Changes count as the browser's (as while the kernel handles a widget's comm message)."""
+    monkeypatch.setattr(W, "_from_browser", lambda change: True)
+
+
 def _browser_drag(explorer, name, values, pause_s):
-    """Send ``values`` to control ``name`` as the browser does (ipywidgets' set_state, in the
-    kernel's running event loop), ``pause_s`` apart; wait until the explorer is done.  Returns
+    """Send ``values`` to control ``name`` as the browser does (ipywidgets' set_state, in a
+    running event loop), ``pause_s`` apart; wait until the explorer is done.  Returns
     the values whose pictures were shown, in order."""
     import asyncio
     shown = []
@@ -290,7 +296,7 @@ def _browser_drag(explorer, name, values, pause_s):
     return shown
 
 
-def test_a_fast_browser_drag_shows_the_released_value_and_gives_up_stale_pictures():
+def test_a_fast_browser_drag_shows_the_released_value_and_gives_up_stale_pictures(from_browser):
     """Latest value wins: values that arrive while a picture is being made (a drag faster
     than the kernel draws) are drawn once, at the newest; the last picture is the released
     value's, and its numbers are that value's."""
@@ -304,7 +310,7 @@ def test_a_fast_browser_drag_shows_the_released_value_and_gives_up_stale_picture
         W.update_runup(None, gamma=values[-1], zeta=-0.3)["psi_deg"])
 
 
-def test_a_slow_browser_drag_shows_a_picture_for_every_value():
+def test_a_slow_browser_drag_shows_a_picture_for_every_value(from_browser):
     explorer = W.runup_explorer()
     values = [0.7, 0.9, 1.1]
     _browser_drag(explorer, "gamma", values, pause_s=0.3)

@@ -1138,9 +1138,14 @@ STEP_PAUSE_S = 0.002
 
 
 def _from_browser(change):
-    """Whether a trait change was sent by the browser (ipywidgets holds the property's lock
-    while it applies the browser's state) rather than made by Python code."""
-    return change["name"] in getattr(change["owner"], "_property_lock", {})
+    """Whether a control's change was sent by the browser (the kernel is handling a widget's
+    comm message) rather than made by Python code (a cell, a test, a script)."""
+    from IPython import get_ipython
+    kernel = getattr(get_ipython(), "kernel", None)
+    if kernel is None:
+        return False
+    parent = kernel.get_parent() or {}
+    return parent.get("header", {}).get("msg_type") == "comm_msg"
 
 
 def _running_loop():
