@@ -14,8 +14,8 @@ undone at a time (the explorers' caches emptied before each call; zlib level 6 i
 and the way a student would draw the same picture (a new figure each call, saved as
 ``%matplotlib inline`` does: ``bbox_inches="tight"``, default PNG compression).
 
-With ``--split [BEFORE]``, each explorer (01-07) is timed before and after the change that
-keeps the figures (``BEFORE``: a directory holding a copy of the package renamed
+With ``--split [BEFORE]``, each explorer (01-07) is timed over every control's sweep (the
+others at their defaults) before and after the change that keeps the figures (``BEFORE``: a directory holding a copy of the package renamed
 ``projlib_old``, or a git revision, default :data:`BEFORE_REV`), the two interleaved state by state in the same run: the update (physics and
 drawing commands), the Agg draw, the PNG encoding and the bytes sent to the browser; before,
 ``savefig`` draws and encodes in one call (shown as draw + encode); the draw of the same
@@ -151,14 +151,17 @@ def _split_cases(calls):
     cases = []
     for name, spec in W.SPECS.items():
         default = {c.name: c.default for c in spec.controls}
-        states = [{**default, spec.controls[0].name: v} for v in sweep(spec.controls[0], calls)]
+        states = [{**default, c.name: v} for c in spec.controls for v in sweep(c, calls)]
         cases.append((f"{spec.lesson} {name}", states, name, W.BUILDERS[name]()))
     sport = "baseball (batted)"
     p = sports.PRESETS[sport]
     base = {"sport": sport, "speed": p.speed, "altitude": 0.0,
             "release_height": p.release_height, "spin": p.spin_rpm}
-    speeds = [round(20.0 + 40.0 * k / (calls - 1), 1) for k in range(calls)]
-    cases.append(("07 sports", [{**base, "speed": v} for v in speeds], None, S.SportsExplorer()))
+    states = []
+    for name, _, lo, hi, step, _ in S.SPORTS_CONTROLS:     # every slider, as the browser moves
+        states += [{**base, name: round(lo + round((hi - lo) * k / (calls - 1) / step) * step, 6)}
+                   for k in range(calls)]
+    cases.append(("07 sports", states, None, S.SportsExplorer()))
     return cases
 
 
@@ -231,9 +234,10 @@ def _ms(samples, key):
 
 def print_split(rows):
     print()
-    print("update cost split, median ms per change (before: savefig draws and encodes at once;")
-    print("after: frame layers kept between pictures; 'plain draw': the same update drawn")
-    print("without them; 'cached': the sweep again through the explorer's picture cache)")
+    print("update cost split, median ms per change over every control's sweep (before: the")
+    print("earlier package's render_png, draw and encode in one call; after: this tree's explorer;")
+    print("'plain draw': the same update drawn without the kept frame layers; 'cached': the sweep")
+    print("again through the explorer's picture cache)")
     print(f"{'explorer':16s}{'before upd':>11s}{'draw+enc':>9s}{'total':>8s}{'KB':>6s} |"
           f"{'after upd':>10s}{'draw':>7s}{'encode':>7s}{'total':>8s}{'KB':>6s}"
           f"{'x faster':>9s}{'cached':>7s} | {'plain draw':>10s}")

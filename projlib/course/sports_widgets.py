@@ -35,6 +35,7 @@ from .plotting import (
 )
 from .widgets import (
     CONTROL_WIDTH,
+    FLIGHT_SAMPLES,
     LatestValueWins,
     SavedView,
     description_width,
@@ -339,9 +340,11 @@ def update_sports(fig=None, *, sport="baseball (batted)", speed=None, altitude=0
         opt = sports.optimum(p, w if p.has_runup else speed, runup_speed=v_run, **d_kw)
         vac = sports.optimum(p, w if p.has_runup else speed, runup_speed=v_run, model="vacuum",
                              **d_kw)
-        typical = sports.flight(p, speed, p.angle_deg if p.angle_deg >= 0 else 0.0, **d_kw)
-        best = sports.flight(p, opt.launch_speed, opt.angle_deg, **d_kw)
-        vac_f = sports.flight(p, speed, typical.angle_deg, model="vacuum", **d_kw)
+        typical = sports.flight(p, speed, p.angle_deg if p.angle_deg >= 0 else 0.0,
+                                n=FLIGHT_SAMPLES, **d_kw)
+        best = sports.flight(p, opt.launch_speed, opt.angle_deg, n=FLIGHT_SAMPLES, **d_kw)
+        vac_f = sports.flight(p, speed, typical.angle_deg, model="vacuum", n=FLIGHT_SAMPLES,
+                              **d_kw)
         plot_si_flights(ax1, [typical, best, vac_f],
                         [f"typical {typical.angle_deg:.0f}°: {typical.range:.1f} m",
                          f"optimum {opt.angle_deg:.1f}°: {opt.range:.1f} m",

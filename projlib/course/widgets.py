@@ -77,7 +77,7 @@ from .plotting import (
 )
 
 __all__ = [
-    "Control", "ExplorerSpec", "SavedView", "LatestValueWins", "GIVE_UP_WITHIN_S",
+    "Control", "ExplorerSpec", "SavedView", "LatestValueWins", "GIVE_UP_WITHIN_S", "FLIGHT_SAMPLES",
     "picture_steps", "finish", "SPECS", "CONTROLS", "UPDATES", "BUILDERS", "Explorer", "new_figure", "render_png",
     "summary_text", "numbers_html", "TIMINGS_ENV",
     "update_vacuum", "update_drag", "update_lift", "update_combined",
@@ -88,6 +88,10 @@ __all__ = [
 
 #: Resolution of the explorers' pictures (dots per inch).
 WIDGET_DPI = 90
+#: Samples (evenly in time) of each flight an explorer draws: a chord of 1/120 of a flight
+#: departs from it by a fraction of a pixel, and a flight costs the integrator one stop per
+#: sample (the lessons' static figures keep 201).
+FLIGHT_SAMPLES = 121
 #: How many states' pictures each explorer keeps (a drag back, a toggle back: no redraw).
 PICTURE_CACHE = 64
 #: Width of every control, its label and its readout included; the controls sit in a grid
@@ -506,7 +510,7 @@ def update_vacuum(fig=None, *, theta_deg=30.0, zeta=0.0):
     th = math.radians(theta_deg)
     theta_opt = formulas.vacuum_optimum_angle(zeta)                   # Eq. 10
     max_range = formulas.vacuum_max_range(zeta)
-    drawn = flights(model, (th,), zeta)
+    drawn = flights(model, (th,), zeta, FLIGHT_SAMPLES)
     opt = optimum_or_message(model, zeta)
     best = _optimum_flight(model, opt, zeta)
     notes = draw_trajectories(ax_t, drawn, zeta, opt, best, labels=False)
@@ -576,7 +580,7 @@ def _safe_theta_deg(model, zeta=0.0):
 
 def _optimum_flight(model, opt, zeta=0.0):
     """The flight at the optimum ``opt`` (None when ``opt`` is a message); cached."""
-    return None if isinstance(opt, str) else flights(model, (max(opt.theta, 0.0),), zeta)[0][1]
+    return None if isinstance(opt, str) else flights(model, (max(opt.theta, 0.0),), zeta, FLIGHT_SAMPLES)[0][1]
 
 
 def update_drag(fig=None, *, eps_d=0.5, model="quadratic"):
@@ -597,7 +601,7 @@ def update_drag(fig=None, *, eps_d=0.5, model="quadratic"):
     fig, (ax_t, ax_o) = _two_axes(fig, "drag")
     m = QuadraticAero(eps_d=eps_d) if model == "quadratic" else LinearAero(alpha=eps_d)
     opt = optimum_or_message(m)
-    drawn = flights(m, tuple(np.radians(DRAG_ANGLES_DEG)))
+    drawn = flights(m, tuple(np.radians(DRAG_ANGLES_DEG)), 0.0, FLIGHT_SAMPLES)
     best = _optimum_flight(m, opt)
     notes = draw_trajectories(ax_t, drawn, 0.0, opt, best, labels=False)
     _fit_flights(ax_t, [tr for _, tr in drawn + ((0.0, best),) if tr is not None
@@ -764,20 +768,21 @@ def _lift_range_at(model, zeta, exact, th_deg):
 def _lift_flights(ax, model, zeta, theta_opt, L_opt, message):
     """Lesson 03's flights at 30, 60 and 85 degrees and the optimum one; returns the angles
     that turn over backwards and the note on the limit theta -> 0 at beta = 1."""
-    drawn = flights(model, tuple(np.radians(LIFT_ANGLES_DEG)), zeta)
+    drawn = flights(model, tuple(np.radians(LIFT_ANGLES_DEG)), zeta, FLIGHT_SAMPLES)
     notes = draw_trajectories(ax, drawn, zeta, labels=False)
     _title(ax, "flights" + (" (lift alone)" if model.alpha == 0.0 else ""), fontsize=10)
     turning = [math.degrees(th) for th, tr in drawn
                if not isinstance(tr, str) and float(np.min(tr.u)) < 0.0]
     note = ""
-    best = None if theta_opt is None else flights(model, (theta_opt,), zeta)[0][1]
+    best = None if theta_opt is None else flights(model, (theta_opt,), zeta,
+                                                        FLIGHT_SAMPLES)[0][1]
     if best is not None:
         t_deg = math.degrees(theta_opt)
         label = f"optimum {T_OPT} = {t_deg:.2f}{DEG}, L = {L_opt:.3f}"
         if isinstance(best, str):
             # beta = 1 exactly: at theta = 0 lift balances gravity and the flight stays level
             # for ever; the optimum is the limit theta -> 0+, drawn at a small angle
-            best = flights(model, (math.radians(LIFT_LIMIT_DEG),), zeta)[0][1]
+            best = flights(model, (math.radians(LIFT_LIMIT_DEG),), zeta, FLIGHT_SAMPLES)[0][1]
             label = f"{T_OPT} → 0 (drawn at {LIFT_LIMIT_DEG:g}{DEG}), L → {L_opt:.3f}"
             note = ("at θ = 0 exactly, β = 1 balances gravity and the flight stays level for "
                     "ever: the maximum L = π is the limit θ → 0")

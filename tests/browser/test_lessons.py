@@ -243,13 +243,14 @@ def test_baseline_interact_with_pyplot_into_an_output(lab, workdir, page, latenc
     pages.screenshot(page, box, screenshots / "baseline-interact.png")
 
 
-@pytest.mark.xfail(reason="issue 21 is open: on this 2-core machine 03's and 07's medians (and at "
-                          "times 01's, 04's) are over the 200 ms goal; the table is printed",
+@pytest.mark.xfail(reason="issue 21 is open: every median was within the 200 ms goal on a quiet "
+                          "2-core machine, but only 04 and 05 were 3x faster than the interact "
+                          "baseline (01, 02, 03, 06, 07: 1.1-2x); the table is printed",
                    strict=False)
 def test_release_to_picture_meets_the_goal():
     """Runs last: every explorer's median release-to-picture latency (this run's samples) is at
-    most the goal plus its measured noise (about two standard errors of the median, from the
-    samples' median absolute deviation).  The table, with the worst case, is printed at the
+    most the goal, and at most the baseline's over BASELINE_FACTOR, plus its measured noise
+    (about two standard errors of the median, from the samples' median absolute deviation).  The table, with the worst case, is printed at the
     end of the run."""
     rows = [r for r in latency_rows(LATENCY) if r["kind"] == "explorer"]
     if not rows:
