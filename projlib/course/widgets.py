@@ -10,14 +10,15 @@ Each explorer has two halves:
   ipywidgets ``VBox`` of sliders, the picture (a PNG in a ``widgets.Image``,
   no ipympl needed) and the numbers as text.  The picture is drawn once at
   build time, so a sensible figure shows before anyone touches a control.
-  Sliders use ``continuous_update=True``: the picture follows a drag.  The
-  kernel draws each change before it answers, and the browser's widget
-  manager keeps at most one change in flight per control and merges the
-  ones that arrive meanwhile into one (ipywidgets' message throttle), so
-  the latest value wins and no queue builds up; the picture after a
-  release shows the released value.  The figure and its axes are built
-  once and kept (:func:`reset_axes`), and each explorer keeps the pictures
-  of its last :data:`PICTURE_CACHE` states.
+  Sliders use ``continuous_update=True``: the picture follows a drag.  A
+  change from the browser is drawn on the kernel's event loop in steps
+  (:class:`LatestValueWins`): the changes that arrive meanwhile are read
+  between the steps, a picture whose controls moved on is given up for the
+  newest values, so the latest value wins and no queue builds up; the
+  picture after a release shows the released value.  The figure and its
+  axes are built once and kept (:func:`reset_axes`), text is drawn from a
+  cache of glyph bitmaps (:mod:`.agg_text`), and each explorer keeps the
+  pictures of its last :data:`PICTURE_CACHE` states.
 
 =====================  =========  ==============================================
 builder                lesson     controls (:data:`SPECS`)
