@@ -196,7 +196,7 @@ def arm(explorer, selector=PICTURE):
 
 
 def controls(explorer):
-    """(kind, index, label) of every control: sliders, then toggle-button groups."""
+    """(kind, index, label) of every control: sliders, toggle-button groups, then dropdowns."""
     out = []
     sliders = explorer.locator(".widget-slider")
     for k in range(sliders.count()):
@@ -204,6 +204,9 @@ def controls(explorer):
     toggles = explorer.locator(".widget-toggle-buttons")
     for k in range(toggles.count()):
         out.append(("toggle", k, toggles.nth(k).text_content().strip()))
+    dropdowns = explorer.locator(".widget-dropdown")
+    for k in range(dropdowns.count()):
+        out.append(("dropdown", k, dropdowns.nth(k).locator(".widget-label").first.text_content()))
     return out
 
 
@@ -216,8 +219,8 @@ def _slider_geometry(explorer, index):
 
 def move(page, explorer, kind, index, step=0, selector=PICTURE):
     """Move one control once (a slider drag, alternately right and left, each drag longer
-    than the last so that no value is visited twice; or the next toggle option) and return
-    the milliseconds from release to the final picture (None: no change)."""
+    than the last so that no value is visited twice; or the next toggle or dropdown option)
+    and return the milliseconds from release to the final picture (None: no change)."""
     explorer.evaluate("e => e.scrollIntoView({block: 'center'})")
     if kind == "slider":
         track, x, y = _slider_geometry(explorer, index)
@@ -229,6 +232,12 @@ def move(page, explorer, kind, index, step=0, selector=PICTURE):
         page.mouse.down()
         page.mouse.move(x + dx, y, steps=5)
         page.mouse.up()
+    elif kind == "dropdown":              # the next option (timed from the select's change)
+        select = explorer.locator(".widget-dropdown select").nth(index)
+        options = select.locator("option").count()
+        current = select.evaluate("s => s.selectedIndex")
+        explorer.evaluate(_ARM, ["change", selector])
+        select.select_option(index=(current + 1) % options)
     else:
         group = explorer.locator(".widget-toggle-buttons").nth(index)
         buttons = group.locator(".widget-toggle-button")
