@@ -10,7 +10,9 @@ displays.  Then the wall time of ``python -m projlib figures --out <tmp>``
 (target <= 15 s).
 
 With ``--levers``, each explorer's update plus PNG is also timed with one latency lever
-undone at a time (the explorers' caches emptied before each call; zlib level 6 instead of 1)
+undone at a time (the explorers' caches emptied before each call; the text cache of
+``projlib.course.agg_text`` off; each axes drawn whole, no kept frame layers; zlib level 6
+instead of 1)
 and the way a student would draw the same picture (a new figure each call, saved as
 ``%matplotlib inline`` does: ``bbox_inches="tight"``, default PNG compression).
 
@@ -89,6 +91,25 @@ def _clear_caches(W):
             f.cache_clear()
 
 
+def _without_text_cache(run):
+    """run() with the explorers' text cache off (projlib.course.agg_text), then on again."""
+    from projlib.course import agg_text
+    agg_text.disable()
+    try:
+        return run()
+    finally:
+        agg_text.enable()
+
+
+def _without_frame_layers(W, run):
+    """run() with each axes drawn whole (no kept frame layers), then as before."""
+    W.LAYERED_DRAW = False
+    try:
+        return run()
+    finally:
+        W.LAYERED_DRAW = True
+
+
 def bench_levers(calls):
     """Median ms of update + PNG per explorer: all levers, each one undone, the baseline."""
     import io
@@ -111,6 +132,10 @@ def bench_levers(calls):
         variants = {
             "all levers": lambda st, spec=spec, fig=fig: W.render_png(spec.update(fig, **st) and fig),
             "no caches": lambda st, spec=spec, fig=fig: (_clear_caches(W), W.render_png(spec.update(fig, **st) and fig)),
+            "no text cache": lambda st, spec=spec, fig=fig: _without_text_cache(
+                lambda: W.render_png(spec.update(fig, **st) and fig)),
+            "no frame layers": lambda st, spec=spec, fig=fig: _without_frame_layers(
+                W, lambda: W.render_png(spec.update(fig, **st) and fig)),
             "zlib 6": lambda st, spec=spec, fig=fig: W.render_png(spec.update(fig, **st) and fig, compress_level=6),
             "student": lambda st, name=name: student(name, st),
         }
@@ -296,9 +321,9 @@ def main(argv=None):
         labels = list(rows[0][1])
         print()
         print("update + PNG, median ms: " + ", ".join(labels))
-        print(f"{'explorer':13s}" + "".join(f"{x:>13s}" for x in labels) + f"{'student/ours':>14s}")
+        print(f"{'explorer':13s}" + "".join(f"{x:>16s}" for x in labels) + f"{'student/ours':>14s}")
         for name, out in rows:
-            print(f"{name:13s}" + "".join(f"{out[x]:13.0f}" for x in labels)
+            print(f"{name:13s}" + "".join(f"{out[x]:16.0f}" for x in labels)
                   + f"{out['student'] / out['all levers']:13.1f}x")
     if args.split:
         print_split(bench_split(args.calls, args.split))

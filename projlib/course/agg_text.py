@@ -26,7 +26,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hi
 from matplotlib.ft2font import FT2Font
 
 __all__ = ["AVAILABLE", "TextCachingRenderer", "TextCachingCanvas", "usable", "disable",
-           "cache_info"]
+           "enable", "cache_info"]
 
 #: Whether this matplotlib has what the cache builds on (else the plain Agg renderer is used).
 AVAILABLE = (hasattr(RendererAgg, "_draw_text_glyphs_and_boxes")
@@ -169,6 +169,12 @@ def disable():
     """Turn the cache off for this process (the canvases draw as matplotlib's own)."""
     global _USABLE
     _USABLE = False
+
+
+def enable():
+    """Turn the cache back on (after the probe of :func:`usable`, run again)."""
+    global _USABLE
+    _USABLE = None
 
 
 def _probe_agrees():
