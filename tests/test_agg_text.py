@@ -74,3 +74,20 @@ def test_a_broken_cache_falls_back_to_matplotlibs_own_pixels(monkeypatch):
     monkeypatch.setattr(agg_text, "_LAYOUTS", {})
     assert np.array_equal(_pixels(fig, agg_text.TextCachingCanvas), plain)
     assert not agg_text.usable()
+
+
+def test_the_probe_draws_once_and_quickly(monkeypatch):
+    """The probe of a fresh process: its own cached draws do not probe again (no recursion)."""
+    import time
+    calls = []
+    probe = agg_text._probe_agrees
+
+    def counted():
+        calls.append(1)
+        return probe()
+
+    monkeypatch.setattr(agg_text, "_USABLE", None)
+    monkeypatch.setattr(agg_text, "_probe_agrees", counted)
+    t0 = time.perf_counter()
+    assert agg_text.usable()
+    assert len(calls) == 1 and time.perf_counter() - t0 < 1.0

@@ -161,6 +161,7 @@ def usable():
     rotated and math text) draws the same pixels through the cache as without it."""
     global _USABLE
     if _USABLE is None:
+        _USABLE = AVAILABLE         # the probe's own cached draws go through the cache
         _USABLE = AVAILABLE and _probe_agrees()
     return _USABLE
 
@@ -190,7 +191,8 @@ def _probe_agrees():
         except Exception:               # a changed private API: no cache
             return False
         pixels.append(np.asarray(renderer.buffer_rgba()).copy())
-    return all(np.array_equal(pixels[0], p) for p in pixels[1:])
+    # a cached draw that failed (and turned the cache off) drew matplotlib's pixels instead
+    return _USABLE is True and all(np.array_equal(pixels[0], p) for p in pixels[1:])
 
 
 class TextCachingCanvas(FigureCanvasAgg):
