@@ -211,20 +211,8 @@ def _time_plain(W, S, name, fig, st):
 
 
 def _time_new(explorer, st):
-    if hasattr(explorer, "picture"):
-        explorer.picture(tuple(st.items()))
-    else:
-        _set(explorer, st)
+    explorer.picture(tuple(st.items()))
     return dict(explorer.timings)
-
-
-def _set(explorer, st):
-    """The lesson-07 explorer: set its controls quietly, then refresh (as a change does)."""
-    explorer._quiet = True
-    for k, v in st.items():
-        (explorer.sport if k == "sport" else explorer.controls[k]).value = v
-    explorer._quiet = False
-    explorer.refresh()
 
 
 def bench_split(calls, before):

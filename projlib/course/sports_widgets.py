@@ -445,9 +445,6 @@ class SportsExplorer(LatestValueWins, SavedView, widgets.VBox):
     def values(self):
         return {"sport": self.sport.value, **{k: w.value for k, w in self.controls.items()}}
 
-    def _state(self):
-        return tuple(self.values().items())
-
     def _picture_steps(self, state):
         return picture_steps(self._pictures, state, self.figure, update_sports)
 

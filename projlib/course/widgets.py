@@ -159,9 +159,14 @@ _MARGINS = {"left": 0.085, "right": 0.985, "bottom": 0.13, "top": 0.84, "wspace"
 
 
 def picture_steps(pictures, state, figure, update):
-    """:func:`cached_picture` in steps: a generator that yields after the update and after the
-    Agg draw (where an explorer may give up a picture whose controls have moved on, see
-    :class:`LatestValueWins`) and returns ((result, PNG bytes), timings)."""
+    """The picture for ``state`` (control name, value) pairs, in steps: a generator that
+    yields after the update and after the Agg draw (where an explorer may give up a picture
+    whose controls have moved on, see :class:`LatestValueWins`) and returns
+    ((result, PNG bytes), timings).
+
+    ``pictures`` keeps the last :data:`PICTURE_CACHE` states, most recently used last; a
+    state not in it is drawn: ``update(figure, **state)``, then the figure drawn and encoded
+    (timings in seconds: update, draw, encode, and the PNG's size in bytes)."""
     if state in pictures:
         pictures[state] = pictures.pop(state)
         return pictures[state], {"cached": True}
@@ -192,13 +197,9 @@ def finish(steps):
             return done.value
 
 
-def cached_picture(pictures, state, figure, update):
-    """((result, PNG bytes), timings) for ``state`` (control name, value) pairs.
-
-    ``pictures`` keeps the last :data:`PICTURE_CACHE` states, most recently used last; a
-    state not in it is drawn: ``update(figure, **state)``, then the figure drawn and encoded
-    (timings in seconds: update, draw, encode, and the PNG's size in bytes)."""
-    return finish(picture_steps(pictures, state, figure, update))
+def _explorer_flights(model, thetas, zeta=0.0):
+    """:func:`projlib.course.curves.flights` at the explorers' :data:`FLIGHT_SAMPLES`."""
+    return flights(model, thetas, zeta, FLIGHT_SAMPLES)
 
 
 def new_figure(name):
@@ -511,7 +512,7 @@ def update_vacuum(fig=None, *, theta_deg=30.0, zeta=0.0):
     th = math.radians(theta_deg)
     theta_opt = formulas.vacuum_optimum_angle(zeta)                   # Eq. 10
     max_range = formulas.vacuum_max_range(zeta)
-    drawn = flights(model, (th,), zeta, FLIGHT_SAMPLES)
+    drawn = _explorer_flights(model, (th,), zeta)
     opt = optimum_or_message(model, zeta)
     best = _optimum_flight(model, opt, zeta)
     notes = draw_trajectories(ax_t, drawn, zeta, opt, best, labels=False)
@@ -581,7 +582,7 @@ def _safe_theta_deg(model, zeta=0.0):
 
 def _optimum_flight(model, opt, zeta=0.0):
     """The flight at the optimum ``opt`` (None when ``opt`` is a message); cached."""
-    return None if isinstance(opt, str) else flights(model, (max(opt.theta, 0.0),), zeta, FLIGHT_SAMPLES)[0][1]
+    return None if isinstance(opt, str) else _explorer_flights(model, (max(opt.theta, 0.0),), zeta)[0][1]
 
 
 def update_drag(fig=None, *, eps_d=0.5, model="quadratic"):
@@ -602,7 +603,7 @@ def update_drag(fig=None, *, eps_d=0.5, model="quadratic"):
     fig, (ax_t, ax_o) = _two_axes(fig, "drag")
     m = QuadraticAero(eps_d=eps_d) if model == "quadratic" else LinearAero(alpha=eps_d)
     opt = optimum_or_message(m)
-    drawn = flights(m, tuple(np.radians(DRAG_ANGLES_DEG)), 0.0, FLIGHT_SAMPLES)
+    drawn = _explorer_flights(m, tuple(np.radians(DRAG_ANGLES_DEG)))
     best = _optimum_flight(m, opt)
     notes = draw_trajectories(ax_t, drawn, 0.0, opt, best, labels=False)
     _fit_flights(ax_t, [tr for _, tr in drawn + ((0.0, best),) if tr is not None
@@ -769,21 +770,20 @@ def _lift_range_at(model, zeta, exact, th_deg):
 def _lift_flights(ax, model, zeta, theta_opt, L_opt, message):
     """Lesson 03's flights at 30, 60 and 85 degrees and the optimum one; returns the angles
     that turn over backwards and the note on the limit theta -> 0 at beta = 1."""
-    drawn = flights(model, tuple(np.radians(LIFT_ANGLES_DEG)), zeta, FLIGHT_SAMPLES)
+    drawn = _explorer_flights(model, tuple(np.radians(LIFT_ANGLES_DEG)), zeta)
     notes = draw_trajectories(ax, drawn, zeta, labels=False)
     _title(ax, "flights" + (" (lift alone)" if model.alpha == 0.0 else ""), fontsize=10)
     turning = [math.degrees(th) for th, tr in drawn
                if not isinstance(tr, str) and float(np.min(tr.u)) < 0.0]
     note = ""
-    best = None if theta_opt is None else flights(model, (theta_opt,), zeta,
-                                                        FLIGHT_SAMPLES)[0][1]
+    best = None if theta_opt is None else _explorer_flights(model, (theta_opt,), zeta)[0][1]
     if best is not None:
         t_deg = math.degrees(theta_opt)
         label = f"optimum {T_OPT} = {t_deg:.2f}{DEG}, L = {L_opt:.3f}"
         if isinstance(best, str):
             # beta = 1 exactly: at theta = 0 lift balances gravity and the flight stays level
             # for ever; the optimum is the limit theta -> 0+, drawn at a small angle
-            best = flights(model, (math.radians(LIFT_LIMIT_DEG),), zeta, FLIGHT_SAMPLES)[0][1]
+            best = _explorer_flights(model, (math.radians(LIFT_LIMIT_DEG),), zeta)[0][1]
             label = f"{T_OPT} → 0 (drawn at {LIFT_LIMIT_DEG:g}{DEG}), L → {L_opt:.3f}"
             note = ("at θ = 0 exactly, β = 1 balances gravity and the flight stays level for "
                     "ever: the maximum L = π is the limit θ → 0")
@@ -1162,8 +1162,9 @@ def _running_loop():
 
 
 class LatestValueWins:
-    """How an explorer answers its controls; the class has ``_state()`` (the controls'
-    values), ``_picture_steps(state)`` (:func:`picture_steps`) and ``_show(picture, timings)``.
+    """How an explorer answers its controls; the class has ``values()`` (the controls' values
+    as keywords), ``_picture_steps(state)`` (:func:`picture_steps`) and
+    ``_show(picture, timings)``.
 
     A change made by Python code is drawn at once (``refresh``).  A change from the browser
     is drawn by the kernel's event loop, one step at a time (update, draw, encode), so that
@@ -1174,6 +1175,16 @@ class LatestValueWins:
 
     _job = None
     _shown_at = 0.0
+
+    def _state(self):
+        return tuple(self.values().items())
+
+    def picture(self, state):
+        """(summary, PNG bytes) for ``state`` (control name, value) pairs: from the cache of
+        the last :data:`PICTURE_CACHE` states, else drawn (``timings`` says how long each
+        step took, in seconds: update, draw, encode, and the PNG's size in bytes)."""
+        picture, self.timings = finish(self._picture_steps(state))
+        return picture
 
     def refresh(self):
         """Draw the current values now (a picture under way is given up); the summary."""
@@ -1274,9 +1285,6 @@ class Explorer(LatestValueWins, SavedView, widgets.VBox):
         """The current control values, as the update function's keyword arguments."""
         return {k: w.value for k, w in self.controls.items()}
 
-    def _state(self):
-        return tuple(self.values().items())
-
     def _picture_steps(self, state):
         return picture_steps(self._pictures, state, self.figure, self._update)
 
@@ -1291,13 +1299,6 @@ class Explorer(LatestValueWins, SavedView, widgets.VBox):
         except (KeyError, TypeError, ValueError):
             line = self.result.get("message", "")
         self.text.value = numbers_html(self.alt, line, self.timings)
-
-    def picture(self, state):
-        """(summary, PNG bytes) for ``state`` (control name, value) pairs: from the cache of
-        the last :data:`PICTURE_CACHE` states, else drawn (``timings`` says how long each
-        step took, in seconds: update, draw, encode, and the PNG's size in bytes)."""
-        picture, self.timings = finish(self._picture_steps(state))
-        return picture
 
     def _update(self, figure, **values):
         try:
