@@ -12,7 +12,7 @@ displays.  Then the wall time of ``python -m projlib figures --out <tmp>``
 With ``--levers``, each explorer's update plus PNG is also timed with one latency lever
 undone at a time (the explorers' caches emptied before each call; the text cache of
 ``projlib.course.agg_text`` off; each axes drawn whole, no kept frame layers; zlib level 6
-instead of 1)
+instead of 1; Pillow's PNG encoder instead of ``projlib.course.png``)
 and the way a student would draw the same picture (a new figure each call, saved as
 ``%matplotlib inline`` does: ``bbox_inches="tight"``, default PNG compression).
 
@@ -110,6 +110,17 @@ def _without_frame_layers(W, run):
         W.LAYERED_DRAW = True
 
 
+def _pillow_png(rgba):
+    """The explorers' picture encoded by Pillow (zlib level 1; it filters every row)."""
+    import io
+
+    import numpy as np
+    from PIL import Image
+    buf = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(rgba[..., :3])).save(buf, format="png", compress_level=1)
+    return buf.getvalue()
+
+
 def bench_levers(calls):
     """Median ms of update + PNG per explorer: all levers, each one undone, the baseline."""
     import io
@@ -117,6 +128,7 @@ def bench_levers(calls):
     from matplotlib.figure import Figure
 
     from projlib import widgets as W
+    from projlib.course import agg_text
 
     def student(name, st):
         fig = Figure(figsize=W.SPECS[name].figsize)
@@ -137,10 +149,17 @@ def bench_levers(calls):
             "no frame layers": lambda st, spec=spec, fig=fig: _without_frame_layers(
                 W, lambda: W.render_png(spec.update(fig, **st) and fig)),
             "zlib 6": lambda st, spec=spec, fig=fig: W.render_png(spec.update(fig, **st) and fig, compress_level=6),
+            "Pillow PNG": lambda st, spec=spec, fig=fig: _pillow_png(W.draw_figure(spec.update(fig, **st) and fig)),
             "student": lambda st, name=name: student(name, st),
         }
         out = {}
         for label, run in variants.items():
+            # each variant from the same start: empty caches (the explorers' and the text
+            # cache's), then the defaults drawn; otherwise the first variant pays for every
+            # state's curves and every new string's layout, and the others find them kept
+            _clear_caches(W)
+            agg_text.cache_clear()
+            W.render_png(spec.update(fig, **default) and fig)
             times = []
             for st in states:
                 t0 = time.perf_counter()

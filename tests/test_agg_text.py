@@ -91,3 +91,19 @@ def test_the_probe_draws_once_and_quickly(monkeypatch):
     t0 = time.perf_counter()
     assert agg_text.usable()
     assert len(calls) == 1 and time.perf_counter() - t0 < 1.0
+
+
+def test_a_canvas_draws_through_the_cache_again_once_it_is_enabled_again():
+    """disable() then enable() (as widgets_bench --levers does): a canvas that drew with
+    matplotlib's own renderer meanwhile goes back to the cache."""
+    fig = Figure(figsize=(2, 1), dpi=90)
+    fig.text(0.1, 0.5, "on, off, on")
+    canvas = agg_text.TextCachingCanvas(fig)
+    try:
+        agg_text.disable()
+        canvas.draw()
+        assert not isinstance(canvas.get_renderer(), agg_text.TextCachingRenderer)
+    finally:
+        agg_text.enable()
+    canvas.draw()
+    assert isinstance(canvas.get_renderer(), agg_text.TextCachingRenderer)

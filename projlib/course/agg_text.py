@@ -48,6 +48,13 @@ def cache_info():
     return {"glyphs": len(_GLYPHS), "layouts": len(_LAYOUTS)}
 
 
+def cache_clear():
+    """Drop every kept glyph bitmap, string layout and font height (benchmarks start each
+    variant from an empty cache)."""
+    for cache in (_GLYPHS, _LAYOUTS, _HEIGHTS):
+        cache.clear()
+
+
 def _bounded(cache):
     if len(cache) > MAX_ENTRIES:
         cache.clear()
@@ -205,7 +212,7 @@ class TextCachingCanvas(FigureCanvasAgg):
             return super().get_renderer()
         w, h = self.get_width_height(physical=True)
         key = w, h, self.figure.dpi
-        if self._lastKey != key:
+        if self._lastKey != key or not isinstance(self.renderer, TextCachingRenderer):
             self.renderer = TextCachingRenderer(w, h, self.figure.dpi)
             self._lastKey = key
         return self.renderer

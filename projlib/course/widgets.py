@@ -50,7 +50,6 @@ import numpy as np
 from matplotlib import rcParams
 from matplotlib.ticker import AutoLocator, FixedLocator
 from matplotlib.transforms import Bbox
-from PIL import Image
 
 from ..errors import ParameterError, ProjlibError
 from ..flight import flight_range
@@ -76,6 +75,7 @@ from .plotting import (
     place_note,
     wrap,
 )
+from .png import png_bytes
 
 __all__ = [
     "Control", "ExplorerSpec", "SavedView", "LatestValueWins", "GIVE_UP_WITHIN_S", "FLIGHT_SAMPLES",
@@ -218,7 +218,7 @@ def render_png(fig, dpi=WIDGET_DPI, compress_level=PNG_COMPRESSION):
     """The figure as PNG bytes (what the explorer displays).
 
     At the figure's own dpi the figure is drawn once on its own Agg canvas (kept on the
-    figure) and its pixels encoded by Pillow, opaque RGB (the figures are opaque): the same
+    figure) and its pixels encoded (:func:`encode_png`), opaque RGB (the figures are opaque): the same
     pixels as ``savefig`` without its second canvas and metadata.  Other dpi: ``savefig``.
     """
     if dpi != fig.dpi:
@@ -398,11 +398,8 @@ def _artist_signature(a):
 
 
 def encode_png(rgba, compress_level=PNG_COMPRESSION):
-    """PNG bytes of opaque pixels (the alpha channel dropped)."""
-    buf = io.BytesIO()
-    Image.fromarray(np.ascontiguousarray(rgba[..., :3])).save(
-        buf, format="png", compress_level=compress_level)
-    return buf.getvalue()
+    """PNG bytes of opaque pixels (the alpha channel dropped; :func:`png.png_bytes`)."""
+    return png_bytes(rgba[..., :3], compress_level)
 
 
 def _two_axes(fig, name, ratios=(1.2, 1.0)):
@@ -1133,9 +1130,10 @@ class SavedView:
         return data
 
 
-#: While the last picture shown is younger than this (seconds), a picture whose controls have
-#: moved on while it was being made is given up at its next step for the newest values; an
-#: older one is finished first, so that a drag keeps showing pictures.
+#: While the last answer (the last picture shown, or the first change after a quiet time) is
+#: younger than this (seconds), a picture whose controls have moved on while it was being
+#: made is given up at its next step for the newest values; later, it is finished first, so
+#: that a drag keeps showing pictures.
 GIVE_UP_WITHIN_S = 0.1
 #: The pause between two steps of a picture (seconds): a few turns of the event loop with
 #: nothing of the explorer's to run, in which the kernel reads the messages that came (a
@@ -1169,12 +1167,15 @@ class LatestValueWins:
     A change made by Python code is drawn at once (``refresh``).  A change from the browser
     is drawn by the kernel's event loop, one step at a time (update, draw, encode), so that
     the changes that arrive meanwhile are read between the steps: the picture under way is
-    given up for the newest values when the controls have moved on and the last picture is
-    younger than :data:`GIVE_UP_WITHIN_S`.  The picture after a release is the released
-    value's, and it waits for at most one step of a stale one, not for all of it."""
+    given up for the newest values when the controls have moved on and the last answer -- the
+    last picture shown, or the first change after a quiet time -- is younger than
+    :data:`GIVE_UP_WITHIN_S`.  So a quick move (a flick, a click on the track) draws only the
+    released value, a long drag still shows a picture at least every GIVE_UP_WITHIN_S plus
+    one picture's time, and the picture after a release waits for at most one step of a
+    stale one, not for all of it."""
 
     _job = None
-    _shown_at = 0.0
+    _answered_at = 0.0
 
     def _state(self):
         return tuple(self.values().items())
@@ -1197,6 +1198,9 @@ class LatestValueWins:
         if loop is None:
             self.refresh()
         elif self._job is None:
+            now = time.perf_counter()
+            if now - self._answered_at >= GIVE_UP_WITHIN_S:     # a move begins
+                self._answered_at = now
             self._start(loop)
 
     def _start(self, loop):
@@ -1208,7 +1212,7 @@ class LatestValueWins:
         if job is not self._job:                 # given up (a refresh, or newer values)
             return
         if (self._state() != self._job_state
-                and time.perf_counter() - self._shown_at < GIVE_UP_WITHIN_S):
+                and time.perf_counter() - self._answered_at < GIVE_UP_WITHIN_S):
             self._start(loop)
             return
         try:
@@ -1216,7 +1220,7 @@ class LatestValueWins:
         except StopIteration as done:
             self._job = None
             self._show(*done.value)
-            self._shown_at = time.perf_counter()
+            self._answered_at = time.perf_counter()
             if self._state() != self._job_state:
                 self._start(loop)
             return
