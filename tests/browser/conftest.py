@@ -289,6 +289,10 @@ def latency_rows(log):
                 row[key] = round(statistics.median(x[key] for x in split), 1)
             row["rest_ms"] = round(statistics.median(x["ms"] - x["kernel_ms"] for x in split), 1)
             row["after_release"] = statistics.median(x["after_release"] for x in split)
+        moved = [x for x in s if "to_sent_ms" in x and x["ms"] > 0]
+        for key in ("to_sent_ms", "sent_to_received_ms", "received_to_shown_ms"):
+            if moved:                  # the page's side of release -> picture
+                row[key] = round(statistics.median(x[key] for x in moved), 1)
         rates = [x["pictures_per_s"] for x in s if "pictures_per_s" in x]
         if rates:
             row["pictures_per_s"] = min(rates)
@@ -371,6 +375,16 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
             tr.write_line(f"{r['explorer']:<36}{r['update_ms']:>8.1f}{r['draw_ms']:>6.1f}"
                           f"{r['encode_ms']:>7.1f}{r['kernel_ms']:>7.1f}{r['rest_ms']:>6.0f}"
                           f"{r['after_release']:>6.1f}")
+    moved = [r for r in rows if "to_sent_ms" in r]
+    if moved:
+        tr.write_line("the page's side, medians (ms, from its websocket): release -> the last "
+                      "value sent (ipywidgets sends the next value when the kernel has reported "
+                      "the last one handled), -> the final picture's message received, -> the "
+                      "picture decoded")
+        tr.write_line(f"{'explorer':<36}{'to sent':>8}{'to received':>12}{'to shown':>9}")
+        for r in moved:
+            tr.write_line(f"{r['explorer']:<36}{r['to_sent_ms']:>8.1f}"
+                          f"{r['sent_to_received_ms']:>12.1f}{r['received_to_shown_ms']:>9.1f}")
     if RUN_ALL:
         tr.write_line("Run All Cells to every cell run, every explorer's first picture drawn (s): "
                       + ", ".join(f"{k[:2]} {v:.1f}" for k, v in sorted(RUN_ALL.items())))

@@ -132,7 +132,29 @@ def picture(explorer, selector=PICTURE):
 # (a drag shows pictures before the release too: the explorers follow the hand).
 _ARM = """(e, [kind, sel]) => {
     const old = (e.querySelector(sel) || {}).src;
-    const t = window.__projlib = {released: null, shown: [], src: old, armed: performance.now()};
+    const t = window.__projlib = {released: null, shown: [], src: old, armed: performance.now(),
+                                  sent: [], received: []};
+    if (!WebSocket.prototype.__projlibSend) {       // the kernel's messages, both ways, timed
+        const send = WebSocket.prototype.__projlibSend = WebSocket.prototype.send;
+        WebSocket.prototype.send = function (data) {
+            const w = window.__projlib, size = data.byteLength ?? data.size ?? data.length;
+            const bytes = typeof data === 'string' || data instanceof ArrayBuffer
+                || ArrayBuffer.isView(data);
+            if (w && bytes && size < 5000) {         // a control's new value, not other traffic
+                const text = typeof data === 'string' ? data : new TextDecoder().decode(data);
+                if (/"method": ?"update"/.test(text) && /"(value|index)"/.test(text))
+                    w.sent.push(performance.now());
+            }
+            if (!this.__projlibHeard) {
+                this.__projlibHeard = true;
+                this.addEventListener('message', ev => {
+                    const w = window.__projlib, d = ev.data;
+                    if (w) w.received.push([performance.now(), d.byteLength ?? d.size ?? d.length]);
+                });
+            }
+            return send.call(this, data);
+        };
+    }
     document.addEventListener(kind, () => { t.released = performance.now(); },
                               {capture: true, once: true});
     const obs = new MutationObserver(() => {
@@ -161,15 +183,36 @@ def _wait_picture(page, timeout=20.0, quiet=QUIET_S):
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         t = page.evaluate("() => { const t = window.__projlib; return {released: t.released, "
-                          "shown: t.shown, now: performance.now()}; }")
+                          "shown: t.shown, sent: t.sent, received: t.received, "
+                          "now: performance.now()}; }")
         last = t["shown"][-1] if t["shown"] else None
         if t["released"] is not None and last is not None and t["now"] - last > 1e3 * quiet:
             page.evaluate("() => window.__projlib.stop()")
+            LAST_MOVE.clear()
             LAST_MOVE["after_release"] = sum(1 for s in t["shown"] if s > t["released"])
             LAST_MOVE["before_release"] = len(t["shown"]) - LAST_MOVE["after_release"]
+            LAST_MOVE.update(_transfer_split(t, last))
             return max(last - t["released"], 0.0)
         time.sleep(0.02)
     return None
+
+
+#: A message from the kernel at least this big (bytes) carries a picture.
+PICTURE_BYTES = 10_000
+
+
+def _transfer_split(t, shown):
+    """Where release -> final picture goes, from the page's websocket (ms, page clock): until
+    the browser sends the last value (ipywidgets sends one message at a time, the next when the
+    kernel reports the last one handled), from that to the final picture's message, and from
+    that to the picture decoded.  {} when the page saw no such messages."""
+    sent = [x for x in t.get("sent", []) if x <= shown]
+    pictures = [x for x, size in t.get("received", []) if size >= PICTURE_BYTES and x <= shown]
+    if not sent or not pictures or pictures[-1] < sent[-1]:
+        return {}
+    return {"to_sent_ms": max(sent[-1] - t["released"], 0.0),
+            "sent_to_received_ms": pictures[-1] - sent[-1],
+            "received_to_shown_ms": shown - pictures[-1]}
 
 
 def kernel_timings(explorer):

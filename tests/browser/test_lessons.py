@@ -12,7 +12,16 @@ import time
 import pytest
 
 from . import a11y, pages
-from .conftest import GOAL_MEDIAN_MS, KEYBOARD, LATENCY, ROOT, RUN_ALL, TOKEN, latency_rows
+from .conftest import (
+    GOAL_MEDIAN_MS,
+    GOAL_WORST_MS,
+    KEYBOARD,
+    LATENCY,
+    ROOT,
+    RUN_ALL,
+    TOKEN,
+    latency_rows,
+)
 
 pytestmark = pytest.mark.browser
 
@@ -239,33 +248,47 @@ def test_baseline_interact_with_pyplot_into_an_output(lab, workdir, page, latenc
         for step in range(MOVES):
             ms = pages.move(page, box, kind, index, step, selector=pages.OUTPUT_PICTURE)
             assert ms is not None, f"the baseline did not redraw after moving {name!r}"
-            samples.append({"control": name, "ms": round(ms, 1)})
+            samples.append({"control": name, "ms": round(ms, 1), **pages.LAST_MOVE})
     pages.screenshot(page, box, screenshots / "baseline-interact.png")
 
 
-@pytest.mark.xfail(reason="issue 21 is open: every median was within the 200 ms goal on a quiet "
-                          "2-core machine, but only 04 and 05 were 3x faster than the interact "
-                          "baseline (01, 02, 03, 06, 07: 1.1-2x); the table is printed",
-                   strict=False)
 def test_release_to_picture_meets_the_goal():
     """Runs last: every explorer's median release-to-picture latency (this run's samples) is at
-    most the goal, and at most the baseline's over BASELINE_FACTOR, plus its measured noise
-    (about two standard errors of the median, from the samples' median absolute deviation).  The table, with the worst case, is printed at the
-    end of the run."""
-    rows = [r for r in latency_rows(LATENCY) if r["kind"] == "explorer"]
-    if not rows:
-        pytest.skip("no explorer was measured in this run")
+    most the goal plus its measured noise (about two standard errors of the median, from the
+    samples' median absolute deviation), and its worst case at most the worst-case goal.  The
+    table is printed at the end of the run."""
+    rows = _explorer_rows()
     slow = [f"{r['explorer']}: median {r['median_ms']:.0f} ms > {GOAL_MEDIAN_MS:.0f} ms "
             f"+ noise {r['noise_ms']:.0f} ms" for r in rows
             if r["median_ms"] > GOAL_MEDIAN_MS + r["noise_ms"]]
-    baseline = next((r for r in latency_rows(LATENCY) if r["kind"] == "baseline"), None)
-    if baseline is not None:       # and at least BASELINE_FACTOR times faster than the baseline
-        limit = baseline["median_ms"] / BASELINE_FACTOR
-        slow += [f"{r['explorer']}: median {r['median_ms']:.0f} ms > baseline "
-                 f"{baseline['median_ms']:.0f} ms / {BASELINE_FACTOR} + noise "
-                 f"{r['noise_ms']:.0f} ms" for r in rows
-                 if r["median_ms"] > limit + r["noise_ms"]]
+    slow += [f"{r['explorer']}: worst {r['worst_ms']:.0f} ms > {GOAL_WORST_MS:.0f} ms"
+             for r in rows if r["worst_ms"] > GOAL_WORST_MS]
     assert not slow, "\n".join(slow)
+
+
+@pytest.mark.xfail(reason="issue 21: a release waits for a stale picture and ~40 ms of round "
+                          "trip that the kernel does not control (see the closing note); "
+                          "01, 02, 03, 06, 07 and Voila are 1.5-2.5x faster than the "
+                          "baseline, not 3x", strict=False)
+def test_release_to_picture_is_three_times_faster_than_the_baseline():
+    """Every explorer's median at most the same run's interact + pyplot baseline median over
+    BASELINE_FACTOR, plus its noise."""
+    rows = _explorer_rows()
+    baseline = next((r for r in latency_rows(LATENCY) if r["kind"] == "baseline"), None)
+    if baseline is None:
+        pytest.skip("the baseline was not measured in this run")
+    limit = baseline["median_ms"] / BASELINE_FACTOR
+    slow = [f"{r['explorer']}: median {r['median_ms']:.0f} ms > baseline "
+            f"{baseline['median_ms']:.0f} ms / {BASELINE_FACTOR} + noise {r['noise_ms']:.0f} ms"
+            for r in rows if r["median_ms"] > limit + r["noise_ms"]]
+    assert not slow, "\n".join(slow)
+
+
+def _explorer_rows():
+    rows = [r for r in latency_rows(LATENCY) if r["kind"] == "explorer"]
+    if not rows:
+        pytest.skip("no explorer was measured in this run")
+    return rows
 
 
 #: How many times faster than the interact + pyplot baseline an explorer must answer.
