@@ -60,6 +60,7 @@ lab: install
 # The instructor's: with nbgrader's menu, Validate button and Create Assignment panel.
 lab-instructor: install
 	$(BIN)/jupyter lab $(ALLOW_ROOT) --ServerApp.root_dir=. \
+		--ServerApp.kernel_websocket_connection_class=projlib.course.kernel_socket.NoDelayKernelWebsocketConnection \
 		--LabApp.default_url=/lab/tree/exercises/README.md
 
 # Voila over the course tree (the lessons' links to the next lesson, the exercises, the errata and
