@@ -266,10 +266,11 @@ def test_release_to_picture_meets_the_goal():
     assert not slow, "\n".join(slow)
 
 
-@pytest.mark.xfail(reason="issue 21: a release waits for a stale picture and ~40 ms of round "
-                          "trip that the kernel does not control (see the closing note); "
-                          "01, 02, 03, 06, 07 and Voila are 1.5-2.5x faster than the "
-                          "baseline, not 3x", strict=False)
+@pytest.mark.xfail(reason="07 only: its picture alone (its range curve of 46 integrated "
+                          "flights and two legends) takes about 57 ms in the kernel while "
+                          "the browser paints, over the ~52 ms budget; it answers in ~140 ms, "
+                          "1.1x the baseline. 01-06 and Voila are within 3x plus noise",
+                   strict=False)
 def test_release_to_picture_is_three_times_faster_than_the_baseline():
     """Every explorer's median at most the same run's interact + pyplot baseline median over
     BASELINE_FACTOR, plus its noise."""
