@@ -62,3 +62,20 @@ def test_range_curve_is_smooth_and_cached():
     for k in (5, 15, 30):   # integrated to CURVE_RTOL: within 1e-6 of the library's flight
         f = sports.flight(p, 46.0, float(a[k]), **d_kw)
         assert r[k] == pytest.approx(f.range, rel=1e-6)
+
+
+def test_the_sports_picture_is_made_in_parts_with_the_same_numbers():
+    """The explorer draws lesson 07 in parts (optimum, flights and curves, drawing, Agg,
+    PNG), reading the browser's messages between them; the numbers are update_sports's."""
+    explorer = sw.sports_explorer()
+    state = tuple({**explorer.values(), "speed": 41.5}.items())
+    steps, parts = explorer._picture_steps(state), 0
+    while True:
+        try:
+            next(steps)
+            parts += 1
+        except StopIteration as done:
+            (result, png), timings = done.value
+            break
+    assert parts >= 4 and png[:8] == b"\x89PNG\r\n\x1a\n" and timings["update"] > 0
+    assert result == sw.update_sports(None, **dict(state))

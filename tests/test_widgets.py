@@ -311,7 +311,7 @@ def test_a_fast_browser_drag_shows_the_released_value_and_gives_up_stale_picture
 
 
 def test_a_quick_move_after_a_pause_shows_only_the_released_value(from_browser):
-    """A flick (a few values within a fraction of GIVE_UP_WITHIN_S, after a quiet time) is
+    """A flick (a few values within a fraction of PICTURE_EVERY_S, after a quiet time) is
     answered with one picture, the released value's: the first value's picture is given up
     too, so the release waits for no stale picture."""
     explorer = W.runup_explorer()
@@ -322,12 +322,12 @@ def test_a_quick_move_after_a_pause_shows_only_the_released_value(from_browser):
 
 def test_a_long_drag_keeps_showing_pictures(from_browser):
     """Giving up stale pictures never starves a drag: one lasting 1.5 s shows a picture at
-    least every GIVE_UP_WITHIN_S plus the time of a picture."""
+    least every PICTURE_EVERY_S (five a second): 1.5 s of drag, at least six pictures."""
     explorer = W.runup_explorer()
     values = [round(0.1 + 0.01 * k, 2) for k in range(150)]
     shown = _browser_drag(explorer, "gamma", values, pause_s=0.01)
     assert shown[-1] == values[-1]
-    assert len(shown) >= 5, f"{len(shown)} pictures in a 1.5 s drag"
+    assert len(shown) >= 6, f"{len(shown)} pictures in a 1.5 s drag"
 
 
 def test_a_slow_browser_drag_shows_a_picture_for_every_value(from_browser):

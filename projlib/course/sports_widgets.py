@@ -39,6 +39,7 @@ from .widgets import (
     LatestValueWins,
     SavedView,
     description_width,
+    finish,
     numbers_html,
     picture_steps,
     two_axes,
@@ -54,6 +55,7 @@ __all__ = [
     "runup_tradeoff",
     "sports_explorer",
     "update_sports",
+    "update_sports_steps",
 ]
 
 _BLUE, _RED, _GREY = OKABE_ITO["blue"], OKABE_ITO["vermillion"], "0.45"
@@ -319,6 +321,15 @@ def update_sports(fig=None, *, sport="baseball (batted)", speed=None, altitude=0
     the launch speed follows Eq. 18), the optimum marked, the observed angles
     shaded where the paper quotes them.  Returns the numbers shown.
     """
+    return finish(update_sports_steps(fig, sport=sport, speed=speed, altitude=altitude,
+                                      release_height=release_height, spin=spin))
+
+
+def update_sports_steps(fig=None, *, sport="baseball (batted)", speed=None, altitude=0.0,
+                        release_height=None, spin=None):
+    """:func:`update_sports` as a generator that yields between its parts (the optimum, the
+    flights, the range curves, the drawing), so that the explorer reads the changes that
+    came meanwhile (:func:`projlib.course.widgets.picture_steps`); returns the numbers."""
     p = sports.PRESETS[sport]
     speed = p.speed if speed is None else float(speed)
     h = p.release_height if release_height is None else float(release_height)
@@ -340,19 +351,22 @@ def update_sports(fig=None, *, sport="baseball (batted)", speed=None, altitude=0
         opt = sports.optimum(p, w if p.has_runup else speed, runup_speed=v_run, **d_kw)
         vac = sports.optimum(p, w if p.has_runup else speed, runup_speed=v_run, model="vacuum",
                              **d_kw)
+        yield
         typical = sports.flight(p, speed, p.angle_deg if p.angle_deg >= 0 else 0.0,
                                 n=FLIGHT_SAMPLES, **d_kw)
         best = sports.flight(p, opt.launch_speed, opt.angle_deg, n=FLIGHT_SAMPLES, **d_kw)
         vac_f = sports.flight(p, speed, typical.angle_deg, model="vacuum", n=FLIGHT_SAMPLES,
                               **d_kw)
+        curves_drawn = [(_curve(p, speed, d_kw, gamma, w, model), colour, lab)
+                        for model, colour, lab in (("quadratic", _RED, "quadratic law"),
+                                                   ("vacuum", _GREY, "vacuum"))]
+        yield
         plot_si_flights(ax1, [typical, best, vac_f],
                         [f"typical {typical.angle_deg:.0f}°: {typical.range:.1f} m",
                          f"optimum {opt.angle_deg:.1f}°: {opt.range:.1f} m",
                          f"vacuum, {typical.angle_deg:.0f}°: {vac_f.range:.1f} m"],
                         focus=2 if vac_f.range > 2.5 * max(typical.range, best.range) else None)
-        for model, colour, lab in (("quadratic", _RED, "quadratic law"),
-                                   ("vacuum", _GREY, "vacuum")):
-            a, r = _curve(p, speed, d_kw, gamma, w, model)
+        for (a, r), colour, lab in curves_drawn:
             ax2.plot(a, r, color=colour, lw=1.8, label=lab)
         ax2.plot([opt.angle_deg], [opt.range], "o", color=_RED)
         ax2.plot([vac.angle_deg], [vac.range], "o", color=_GREY)
@@ -446,7 +460,7 @@ class SportsExplorer(LatestValueWins, SavedView, widgets.VBox):
         return {"sport": self.sport.value, **{k: w.value for k, w in self.controls.items()}}
 
     def _picture_steps(self, state):
-        return picture_steps(self._pictures, state, self.figure, update_sports)
+        return picture_steps(self._pictures, state, self.figure, update_sports_steps)
 
     def _show(self, picture, timings):
         """Show a picture and its numbers (``timings``: seconds of update, draw, encode)."""

@@ -38,6 +38,7 @@ exist are ``None``.
 """
 import asyncio
 import base64
+import inspect
 import io
 import math
 import os
@@ -78,7 +79,7 @@ from .plotting import (
 from .png import png_bytes
 
 __all__ = [
-    "Control", "ExplorerSpec", "SavedView", "LatestValueWins", "GIVE_UP_WITHIN_S", "FLIGHT_SAMPLES",
+    "Control", "ExplorerSpec", "SavedView", "LatestValueWins", "PICTURE_EVERY_S", "FLIGHT_SAMPLES",
     "picture_steps", "finish", "SPECS", "CONTROLS", "UPDATES", "BUILDERS", "Explorer", "new_figure", "render_png",
     "summary_text", "numbers_html", "TIMINGS_ENV",
     "update_vacuum", "update_drag", "update_lift", "update_combined",
@@ -166,12 +167,16 @@ def picture_steps(pictures, state, figure, update):
 
     ``pictures`` keeps the last :data:`PICTURE_CACHE` states, most recently used last; a
     state not in it is drawn: ``update(figure, **state)``, then the figure drawn and encoded
-    (timings in seconds: update, draw, encode, and the PNG's size in bytes)."""
+    (timings in seconds: update, draw, encode, and the PNG's size in bytes).  An ``update``
+    that is a generator function (``update_sports_steps``) is run in parts, a step each."""
     if state in pictures:
         pictures[state] = pictures.pop(state)
         return pictures[state], {"cached": True}
     t0 = time.perf_counter()
     result = update(figure, **dict(state))
+    if inspect.isgenerator(result):         # an update in parts: a step each
+        result, waited = yield from _timed_parts(result)
+        t0 += waited
     t1 = time.perf_counter()
     yield
     t2 = time.perf_counter()
@@ -186,6 +191,20 @@ def picture_steps(pictures, state, figure, update):
     while len(pictures) > PICTURE_CACHE:
         pictures.pop(next(iter(pictures)))
     return pictures[state], timings
+
+
+def _timed_parts(parts):
+    """Run a generator of update parts, yielding after each; returns (its value, the seconds
+    spent between the parts, outside the update)."""
+    waited = 0.0
+    while True:
+        try:
+            next(parts)
+        except StopIteration as done:
+            return done.value, waited
+        t = time.perf_counter()
+        yield
+        waited += time.perf_counter() - t
 
 
 def finish(steps):
@@ -1130,11 +1149,11 @@ class SavedView:
         return data
 
 
-#: While the last answer (the last picture shown, or the first change after a quiet time) is
-#: younger than this (seconds), a picture whose controls have moved on while it was being
-#: made is given up at its next step for the newest values; later, it is finished first, so
-#: that a drag keeps showing pictures.
-GIVE_UP_WITHIN_S = 0.1
+#: A drag shows a new picture at least this often (seconds): a picture whose controls have
+#: moved on while it was being made is given up at its next step for the newest values while
+#: the last answer (the last picture shown, or the first change after a quiet time) is younger
+#: than this less the time a picture takes; later, it is finished first.
+PICTURE_EVERY_S = 0.2
 #: The pause between two steps of a picture (seconds): a few turns of the event loop with
 #: nothing of the explorer's to run, in which the kernel reads the messages that came (a
 #: message takes several turns of the loop to reach the widget).
@@ -1169,13 +1188,14 @@ class LatestValueWins:
     the changes that arrive meanwhile are read between the steps: the picture under way is
     given up for the newest values when the controls have moved on and the last answer -- the
     last picture shown, or the first change after a quiet time -- is younger than
-    :data:`GIVE_UP_WITHIN_S`.  So a quick move (a flick, a click on the track) draws only the
-    released value, a long drag still shows a picture at least every GIVE_UP_WITHIN_S plus
-    one picture's time, and the picture after a release waits for at most one step of a
-    stale one, not for all of it."""
+    :data:`PICTURE_EVERY_S` less the time the last picture took.  So a quick move (a flick, a
+    click on the track) draws only the released value, a long drag still shows a picture at
+    least every PICTURE_EVERY_S, and the picture after a release waits for at most one step
+    of a stale one, not for all of it."""
 
     _job = None
     _answered_at = 0.0
+    _picture_s = 0.05            # how long the last picture took, start to shown (seconds)
 
     def _state(self):
         return tuple(self.values().items())
@@ -1199,11 +1219,12 @@ class LatestValueWins:
             self.refresh()
         elif self._job is None:
             now = time.perf_counter()
-            if now - self._answered_at >= GIVE_UP_WITHIN_S:     # a move begins
+            if now - self._answered_at >= PICTURE_EVERY_S:      # a move begins
                 self._answered_at = now
             self._start(loop)
 
     def _start(self, loop):
+        self._job_started = time.perf_counter()
         self._job_state = self._state()
         self._job = self._picture_steps(self._job_state)
         loop.call_later(STEP_PAUSE_S, self._work, loop, self._job)
@@ -1211,8 +1232,8 @@ class LatestValueWins:
     def _work(self, loop, job):
         if job is not self._job:                 # given up (a refresh, or newer values)
             return
-        if (self._state() != self._job_state
-                and time.perf_counter() - self._answered_at < GIVE_UP_WITHIN_S):
+        if (self._state() != self._job_state and time.perf_counter() - self._answered_at
+                < PICTURE_EVERY_S - self._picture_s):
             self._start(loop)
             return
         try:
@@ -1221,6 +1242,7 @@ class LatestValueWins:
             self._job = None
             self._show(*done.value)
             self._answered_at = time.perf_counter()
+            self._picture_s = self._answered_at - self._job_started
             if self._state() != self._job_state:
                 self._start(loop)
             return
