@@ -266,10 +266,10 @@ def test_release_to_picture_meets_the_goal():
     assert not slow, "\n".join(slow)
 
 
-@pytest.mark.xfail(reason="07 only: its picture alone (its range curve of 46 integrated "
-                          "flights and two legends) takes about 57 ms in the kernel while "
-                          "the browser paints, over the ~52 ms budget; it answers in ~140 ms, "
-                          "1.1x the baseline. 01-06 and Voila are within 3x plus noise",
+@pytest.mark.xfail(reason="02, 03 and 07: a picture alone takes 55-60 ms in the kernel while "
+                          "the browser paints (legends and new text layouts, 07's 46 integrated "
+                          "flights), over the ~47-52 ms budget; they answer in 70-105 ms, "
+                          "1.3-2x faster than the baseline. 01, 04, 05, 06 and Voila are 3-5x",
                    strict=False)
 def test_release_to_picture_is_three_times_faster_than_the_baseline():
     """Every explorer's median at most the same run's interact + pyplot baseline median over
