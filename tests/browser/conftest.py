@@ -344,6 +344,16 @@ def _other_summaries(tr):
                           f"{r['slider_s']:>8.2f}{r['picture_s']:>9.2f}")
 
 
+def _table(tr, intro, rows, columns):
+    """Print ``intro`` and a row per explorer: columns of (heading, key, width, format)."""
+    if not rows:
+        return
+    tr.write_line(intro)
+    tr.write_line(f"{'explorer':<36}" + "".join(f"{h:>{w}}" for h, _, w, _ in columns))
+    for r in rows:
+        tr.write_line(f"{r['explorer']:<36}" + "".join(f"{r[k]:>{w}{f}}" for _, k, w, f in columns))
+
+
 def pytest_terminal_summary(terminalreporter, exitstatus, config):
     _other_summaries(terminalreporter)
     if not LATENCY:
@@ -362,29 +372,20 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
     for r in rows:
         tr.write_line(f"{r['explorer']:<36}{r['n']:>4}{r['median_ms']:>8.0f}"
                       f"{r['worst_ms']:>7.0f}{r['noise_ms']:>7.0f}  {_verdict(r, baseline)}")
-    split = [r for r in rows if "kernel_ms" in r]
-    if split:
-        tr.write_line("where the time goes, medians (ms): the final picture in the kernel "
-                      "(update: physics and drawing commands; draw: Agg; encode: PNG), and the "
-                      "rest of release -> picture (a picture of a value the drag passed still "
-                      "being drawn, the transfer, the browser showing it); pictures after the "
-                      "release")
-        tr.write_line(f"{'explorer':<36}{'update':>8}{'draw':>6}{'encode':>7}{'kernel':>7}"
-                      f"{'rest':>6}{'after':>6}")
-        for r in split:
-            tr.write_line(f"{r['explorer']:<36}{r['update_ms']:>8.1f}{r['draw_ms']:>6.1f}"
-                          f"{r['encode_ms']:>7.1f}{r['kernel_ms']:>7.1f}{r['rest_ms']:>6.0f}"
-                          f"{r['after_release']:>6.1f}")
-    moved = [r for r in rows if "to_sent_ms" in r]
-    if moved:
-        tr.write_line("the page's side, medians (ms, from its websocket): release -> the last "
-                      "value sent (ipywidgets sends the next value when the kernel has reported "
-                      "the last one handled), -> the final picture's message received, -> the "
-                      "picture decoded")
-        tr.write_line(f"{'explorer':<36}{'to sent':>8}{'to received':>12}{'to shown':>9}")
-        for r in moved:
-            tr.write_line(f"{r['explorer']:<36}{r['to_sent_ms']:>8.1f}"
-                          f"{r['sent_to_received_ms']:>12.1f}{r['received_to_shown_ms']:>9.1f}")
+    _table(tr, "where the time goes, medians (ms): the final picture in the kernel (update: "
+           "physics and drawing commands; draw: Agg; encode: PNG), and the rest of release -> "
+           "picture (a picture of a value the drag passed still being drawn, the transfer, the "
+           "browser showing it); pictures after the release",
+           [r for r in rows if "kernel_ms" in r],
+           [("update", "update_ms", 8, ".1f"), ("draw", "draw_ms", 6, ".1f"),
+            ("encode", "encode_ms", 7, ".1f"), ("kernel", "kernel_ms", 7, ".1f"),
+            ("rest", "rest_ms", 6, ".0f"), ("after", "after_release", 6, ".1f")])
+    _table(tr, "the page's side, medians (ms, from its websocket): release -> the last value "
+           "sent (ipywidgets sends the next value when the kernel has reported the last one "
+           "handled), -> the final picture's message received, -> the picture decoded",
+           [r for r in rows if "to_sent_ms" in r],
+           [("to sent", "to_sent_ms", 8, ".1f"), ("to received", "sent_to_received_ms", 12, ".1f"),
+            ("to shown", "received_to_shown_ms", 9, ".1f")])
     if RUN_ALL:
         tr.write_line("Run All Cells to every cell run, every explorer's first picture drawn (s): "
                       + ", ".join(f"{k[:2]} {v:.1f}" for k, v in sorted(RUN_ALL.items())))
