@@ -83,3 +83,21 @@ def test_decimals_given_and_asked():
     untitled = replace(c, title="a number", atol=5e-4)
     assert core.decimals_asked(untitled, 1.0) == 3                # 5e-4 = 10^-3 / 2
     assert core.decimals_asked(replace(untitled, atol=10.0), 1.0) is None
+
+
+@pytest.mark.parametrize("short", [1, 2])
+def test_a_pair_judged_by_its_own_rule_gets_the_rounded_hint_too(short):
+    """04.T2 (two ratios r, 3 decimals each, judged by tryit's own rule): the pair rounded
+    ``short`` decimals too far, or only one of them, is "right, but to k decimals"; one
+    rounded and the other wrong is not."""
+    from projlib.course.checks import tryit
+    lin, quad = tryit._pair()
+    rl, rq = round(lin, 3 - short), round(quad, 3 - short)
+    for answer in [(rl, rq), (rl, quad), (lin, rq)]:
+        if all(core.close(a, w, 1e-3, 0.0) for a, w in zip(answer, (lin, quad))):
+            continue                              # its dropped digits were zeros: still right
+        ok, message = core.verdict("04.T2", answer)
+        assert not ok and message.startswith("right, but to "), (answer, message)
+        assert "asks for 3" in message and f"{lin:.3f}" not in message, message
+    ok, message = core.verdict("04.T2", (rl, quad + 0.05))
+    assert not (message or "").startswith("right, but"), message

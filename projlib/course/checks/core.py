@@ -359,11 +359,16 @@ def decimals_given(value):
 def rounded_hint(c, value, expected):
     """"right, but to N decimals" for an answer rounded too far (it is the reference rounded
     to fewer decimals than the task asks for), else None."""
-    asked = decimals_asked(c, expected)
+    return rounded_hint_to(decimals_asked(c, expected), value, expected, c.atol)
+
+
+def rounded_hint_to(asked, value, expected, atol=0.0):
+    """:func:`rounded_hint` for a task that asks for ``asked`` decimals within ``atol`` (a
+    check with its own judge)."""
     given = decimals_given(value)
     if asked is None or given is None or given >= asked or value == 0.0:
         return None                     # 0 keeps no digit of the answer: not a rounding of it
-    if abs(value - float(expected)) > 0.5 * 10.0 ** -given * (1.0 + 1e-9) + c.atol:
+    if abs(value - float(expected)) > 0.5 * 10.0 ** -given * (1.0 + 1e-9) + atol:
         return None
     return (f"right, but to {given} decimal{'' if given == 1 else 's'}: the task asks for "
             f"{asked}; keep every digit until the end and round only the answer")

@@ -20,7 +20,15 @@ from ...paper import formulas, perturbation, runup
 from ..lesson_tools import taylor_coefficients
 from . import build01_02, build04_07
 from .build03_05 import CHECKS as BUILT_03_05
-from .core import Check, Sampled, as_number, close, generic_hint, sympy_values
+from .core import (
+    Check,
+    Sampled,
+    as_number,
+    close,
+    generic_hint,
+    rounded_hint_to,
+    sympy_values,
+)
 
 #: The hint for an answer still ``None`` (the student's cell not filled in yet).
 UNANSWERED = ("not answered yet: replace None in the cell above with your answer, run it, then run "
@@ -222,6 +230,10 @@ def _judge_pair(answer):
     ok = [abs(lin - want[0]) <= 1e-3, abs(quad - want[1]) <= 1e-3]
     if all(ok):
         return True, None
+    rounded = [None if good else rounded_hint_to(3, v, w, 1e-3)
+               for v, w, good in zip((lin, quad), want, ok)]
+    if all(good or hint for good, hint in zip(ok, rounded)):
+        return False, next(hint for hint in rounded if hint)
     if close([lin, quad], want[::-1], 1e-3, 0.0):
         return False, _PAIR_SWAPPED
     if close([lin, quad], [0.5 * w for w in want], 1e-3, 0.0):
