@@ -28,15 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from tests.browser import pages
-from tests.browser.conftest import (
-    CHROMIUM,
-    CHROMIUM_ARGS,
-    TOKEN,
-    Server,
-    _noise,
-    free_port,
-    lab_argv,
-)
+from tests.browser.conftest import TOKEN, Server, _noise, chromium, free_port, lab_argv
 from tests.browser.test_lessons import BASELINE, MOVES
 
 #: Lesson number -> the cell that shows its explorer.
@@ -134,15 +126,11 @@ def main(argv=None):
     trees = dict(t.split("=", 1) for t in args.trees)
     explorers = args.explorers.split(",")
     base = Path(tempfile.mkdtemp(prefix="projlib-ab-"))
-    from playwright.sync_api import sync_playwright
     labs, tabs, results = {}, {}, {name: {} for name in trees}
     try:
         for name, tree in trees.items():
             labs[name] = start_lab(name, Path(tree).resolve(), explorers, base)
-        with sync_playwright() as p:
-            ctx = p.chromium.launch_persistent_context(
-                str(base / "profile"), executable_path=CHROMIUM, headless=True,
-                args=CHROMIUM_ARGS, viewport={"width": 1400, "height": 1000})
+        with chromium("projlib-ab-chromium-") as ctx:
             for name, lab in labs.items():
                 tabs[name] = ctx.new_page()
                 pages.open_notebook(tabs[name], lab.port, TOKEN, "ab")
@@ -156,7 +144,6 @@ def main(argv=None):
                     one_round(tabs[name], explorers, r % MOVES, results[name])
                 print(f"round {r + 1}/{args.rounds} done, load {os.getloadavg()[0]:.1f}",
                       flush=True)
-            ctx.close()
     finally:
         for lab in labs.values():
             lab.stop()

@@ -4,6 +4,7 @@ headless Debian chromium driven by playwright, the screenshot directory and the 
 Every server is started here and stopped here by its PID.  Without chromium or playwright the
 suite is skipped with a one-line reason, except under CI (``CI`` set), where that fails.
 """
+import contextlib
 import json
 import os
 import shutil
@@ -213,22 +214,39 @@ def voila(workdir, course, tmp_path_factory):
     server.log.close()
 
 
-@pytest.fixture(scope="session")
-def browser():
+def require_browser(suite):
+    """Skip when chromium or playwright is missing (with the reason), but fail under CI."""
     reason = _missing_browser()
     if reason and os.environ.get("CI"):
-        pytest.fail(f"browser suite under CI: {reason}", pytrace=False)
+        pytest.fail(f"{suite} under CI: {reason}", pytrace=False)
     if reason:
         pytest.skip(reason)
+
+
+@contextlib.contextmanager
+def chromium(prefix="projlib-chromium-"):
+    """Headless Debian chromium driven by playwright: a persistent context (1400 x 1000) in a
+    fresh profile, removed afterwards."""
     from playwright.sync_api import sync_playwright
-    profile = tempfile.mkdtemp(prefix="projlib-chromium-")
-    with sync_playwright() as p:
-        ctx = p.chromium.launch_persistent_context(
-            profile, executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS,
-            viewport={"width": 1400, "height": 1000})
+    profile = tempfile.mkdtemp(prefix=prefix)
+    try:
+        with sync_playwright() as p:
+            ctx = p.chromium.launch_persistent_context(
+                profile, executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS,
+                viewport={"width": 1400, "height": 1000})
+            try:
+                yield ctx
+            finally:
+                ctx.close()
+    finally:
+        shutil.rmtree(profile, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def browser():
+    require_browser("browser suite")
+    with chromium() as ctx:
         yield ctx
-        ctx.close()
-    shutil.rmtree(profile, ignore_errors=True)
 
 
 @pytest.fixture(scope="session")

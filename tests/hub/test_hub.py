@@ -310,21 +310,7 @@ def _shots():
 
 @pytest.fixture(scope="module")
 def browser_context():
-    from browser.conftest import CHROMIUM, CHROMIUM_ARGS
-    reason = "" if os.access(CHROMIUM, os.X_OK) else f"no chromium at {CHROMIUM}"
-    if reason and os.environ.get("CI"):
-        pytest.fail(f"hub suite under CI: {reason}", pytrace=False)
-    if reason:
-        pytest.skip(reason)
-    import tempfile
-
-    from playwright.sync_api import sync_playwright
-    profile = tempfile.mkdtemp(prefix="projlib-hub-chromium-")
-    with sync_playwright() as p:
-        ctx = p.chromium.launch_persistent_context(
-            profile, executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS,
-            viewport={"width": 1400, "height": 1000})
+    from browser.conftest import chromium, require_browser
+    require_browser("hub suite")
+    with chromium("projlib-hub-chromium-") as ctx:
         yield ctx
-        ctx.close()
-    import shutil
-    shutil.rmtree(profile, ignore_errors=True)
